@@ -1,0 +1,149 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "compute_csph_atom.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_csph_partners.h"
+#include "force.h"
+#include "memory.h"
+#include "pair_csph.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using CSPH::Mat3;
+
+static const char *const KEYWORDS = "J, F, stress, vonmises, energy or partners";
+
+/* ----------------------------------------------------------------------
+   compute ID group csph/atom keyword ...
+------------------------------------------------------------------------- */
+
+ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), ncolumns(0), nmax(0), values(nullptr), pair(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "compute csph/atom", error);
+  int columns = 0;
+  for (int iarg = 3; iarg < narg; iarg++) {
+    const std::string key = arg[iarg];
+    if (key == "J") {
+      quantities.push_back(JACOBIAN);
+      columns += 1;
+    } else if (key == "F") {
+      quantities.push_back(DEFGRAD);
+      columns += 9;
+    } else if (key == "stress") {
+      quantities.push_back(STRESS);
+      columns += 6;
+    } else if (key == "vonmises") {
+      quantities.push_back(VONMISES);
+      columns += 1;
+    } else if (key == "energy") {
+      quantities.push_back(ENERGY);
+      columns += 1;
+    } else if (key == "partners") {
+      quantities.push_back(PARTNERS);
+      columns += 1;
+    } else {
+      error->all(FLERR, iarg, "Compute csph/atom: unknown keyword {}; expected {}", key, KEYWORDS);
+    }
+  }
+  peratom_flag = 1;
+  ncolumns = columns;
+  size_peratom_cols = columns == 1 ? 0 : columns;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeCSPHAtom::~ComputeCSPHAtom()
+{
+  memory->destroy(values);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCSPHAtom::init()
+{
+  pair = dynamic_cast<PairCSPH *>(force->pair);
+  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Compute csph/atom requires a csph pair style");
+}
+
+/* ----------------------------------------------------------------------
+   columns of owned atom i from the state of the last force evaluation
+------------------------------------------------------------------------- */
+
+void ComputeCSPHAtom::fill(int i, double *row) const
+{
+  const Mat3 F = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      pair->deformation_gradient(i));
+  const CSPH::Material &law = pair->material(atom->type[i]);
+  int n = 0;
+  for (const auto quantity : quantities) {
+    switch (quantity) {
+      case JACOBIAN:
+        row[n++] = F.determinant();
+        break;
+      case DEFGRAD:
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) row[n++] = F(a, b);
+        break;
+      case STRESS: {
+        const Mat3 sigma = law.cauchy(F);
+        const int rows[6] = {0, 1, 2, 0, 0, 1}, cols[6] = {0, 1, 2, 1, 2, 2};
+        for (int c = 0; c < 6; c++) row[n++] = sigma(rows[c], cols[c]);
+      } break;
+      case VONMISES:
+        row[n++] = CSPH::von_mises(law.cauchy(F));
+        break;
+      case ENERGY:
+        row[n++] = atom->vfrac[i] * law.energy_density(F);
+        break;
+      case PARTNERS:
+        row[n++] = pair->partner_store()->npartner[i];
+        break;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeCSPHAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(values);
+    memory->create(values, nmax, ncolumns, "csph/atom:values");
+    array_atom = values;
+    vector_atom = values[0];    // rows of one column are contiguous
+  }
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (mask[i] & groupbit)
+      fill(i, values[i]);
+    else
+      for (int c = 0; c < ncolumns; c++) values[i][c] = 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeCSPHAtom::memory_usage()
+{
+  return (double) nmax * ncolumns * sizeof(double);
+}

@@ -1,0 +1,123 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH package for LAMMPS: corrected smoothed particle hydrodynamics for solids.
+   This file is LAMMPS-independent numerics; see src/CSPH/README.
+------------------------------------------------------------------------- */
+
+#ifndef CSPH_CORRECTION_H
+#define CSPH_CORRECTION_H
+
+#include "csph_kernel.h"
+
+#include <Eigen/Dense>
+
+namespace CSPH {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+// The directions in which a body deforms. 1-D and 2-D problems are run in LAMMPS's 3-D (or 2-D)
+// box with the remaining directions held rigid: offsets are projected onto the active
+// directions and the deformation gradient is the identity in the others.
+class ActiveDims {
+ public:
+  explicit ActiveDims(bool x = true, bool y = true, bool z = true) : flags{x, y, z} {}
+
+  bool operator[](int d) const { return flags[d]; }
+  int count() const { return int(flags[0]) + int(flags[1]) + int(flags[2]); }
+  Vec3 project(const Vec3 &v) const
+  {
+    return {flags[0] ? v[0] : 0.0, flags[1] ? v[1] : 0.0, flags[2] ? v[2] : 0.0};
+  }
+  // identity on the held directions, zero on the active ones
+  Mat3 held_identity() const
+  {
+    return Vec3(!flags[0], !flags[1], !flags[2]).asDiagonal();
+  }
+
+ private:
+  bool flags[3];
+};
+
+// gradient with respect to x of W(|x - x_k|) at x = x_j, given the offset d = x_k - x_j
+inline Vec3 kernel_gradient(const Kernel &kernel, const Vec3 &d, double support)
+{
+  const double r = d.norm();
+  if (r <= 0.0) return Vec3::Zero();
+  return (-kernel.deriv(r, support) / r) * d;
+}
+
+// reciprocal condition number (smallest over largest singular value)
+inline double reciprocal_condition(const Mat3 &m)
+{
+  const Vec3 s = Eigen::JacobiSVD<Mat3>(m).singularValues();
+  return s[0] > 0.0 ? s[2] / s[0] : 0.0;
+}
+
+// Bonet-Kulasegaram corrected gradient at particle j with partners k != j:
+//   G_jk = V_k L_j grad phi_k(x_j),  L_j = [sum_k V_k grad phi_k(x_j) (x) (x_k - x_j)]^-1,
+// so that sum_k (u_k - u_j) G_jk is exact for linear u, also at free surfaces and corners.
+// The self weight G_jj = -sum_k G_jk is implied by that difference form (see self_weight()).
+// offsets[k] = x_k - x_j must already be projected onto the active directions.
+// Returns the reciprocal condition number of the (dimensionless) correction matrix; the
+// weights are valid only if it is positive.
+inline double corrected_gradient_weights(const Kernel &kernel, double support,
+                                         const ActiveDims &active, int npartner,
+                                         const Vec3 *offsets, const double *volumes,
+                                         Vec3 *weights)
+{
+  Mat3 moment = active.held_identity();
+  for (int k = 0; k < npartner; ++k) {
+    weights[k] = volumes[k] * kernel_gradient(kernel, offsets[k], support);
+    moment.noalias() += weights[k] * offsets[k].transpose();
+  }
+  const double rcond = reciprocal_condition(moment);
+  if (rcond <= 0.0) return 0.0;
+  const Mat3 correction = moment.inverse();
+  for (int k = 0; k < npartner; ++k) weights[k] = correction * weights[k];
+  return rcond;
+}
+
+inline Vec3 self_weight(int npartner, const Vec3 *weights)
+{
+  Vec3 sum = Vec3::Zero();
+  for (int k = 0; k < npartner; ++k) sum -= weights[k];
+  return sum;
+}
+
+// Linear kernel correction C(x) = alpha (1 + beta . (x - x_i)) of the kernel at a point x, from
+// the offsets d_i = x - x_i of all particles in its support (the particle at x included, d = 0):
+// sum_i V_i C phi_i(x) u_i reproduces constant and linear u exactly.
+struct KernelCorrection {
+  double alpha;
+  Vec3 beta;
+  double rcond;
+  double weight(const Vec3 &d, double kernel_value) const
+  {
+    return alpha * (1.0 + beta.dot(d)) * kernel_value;
+  }
+};
+
+inline KernelCorrection kernel_correction(const Kernel &kernel, double support,
+                                          const ActiveDims &active, int n, const Vec3 *offsets,
+                                          const double *volumes)
+{
+  Mat3 moment = active.held_identity() * std::pow(support, 2);
+  Vec3 first = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const double vw = volumes[i] * kernel.value(offsets[i].norm(), support);
+    moment.noalias() += vw * offsets[i] * offsets[i].transpose();
+    first -= vw * offsets[i];
+  }
+  KernelCorrection kc{0.0, Vec3::Zero(), reciprocal_condition(moment)};
+  if (kc.rcond <= 0.0) return kc;
+  kc.beta = moment.inverse() * first;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i)
+    sum += volumes[i] * (1.0 + kc.beta.dot(offsets[i])) * kernel.value(offsets[i].norm(), support);
+  kc.alpha = 1.0 / sum;
+  return kc;
+}
+
+}    // namespace CSPH
+
+#endif

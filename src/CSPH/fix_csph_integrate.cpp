@@ -1,0 +1,101 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "fix_csph_integrate.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "pair_csph.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixCSPHIntegrate::FixCSPHIntegrate(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), moving{true, true, true}
+{
+  if (narg > 3) error->all(FLERR, 3, "Fix csph/integrate: unexpected argument {}", arg[3]);
+  if (!atom->rmass_flag) error->all(FLERR, "Fix csph/integrate requires per-atom masses (rmass)");
+  time_integrate = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHIntegrate::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::init()
+{
+  reset_dt();
+  const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
+  for (int d = 0; d < 3; d++) moving[d] = pair ? pair->active_dims()[d] : true;
+  if (domain->dimension == 2) moving[2] = false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::kick()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int d = 0; d < 3; d++)
+      if (moving[d]) v[i][d] += dtfm * f[i][d];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::initial_integrate(int /*vflag*/)
+{
+  kick();
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 3; d++)
+      if (moving[d]) x[i][d] += dtv * v[i][d];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::final_integrate()
+{
+  kick();
+}

@@ -1,0 +1,237 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "fix_csph_partners.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixCSPHPartners::FixCSPHPartners(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), built(0),
+    maxpartner(1)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix CSPH/PARTNERS command: internal fix, no arguments");
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  stores_ids = 1;
+  maxexchange = 1 + 4 * maxpartner;
+
+  FixCSPHPartners::grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) npartner[i] = 0;
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixCSPHPartners::~FixCSPHPartners()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(npartner);
+  memory->destroy(partner);
+  memory->destroy(weight);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::setmask()
+{
+  return 0;
+}
+
+/* ----------------------------------------------------------------------
+   make room for n partners per atom; existing lists are kept
+------------------------------------------------------------------------- */
+
+void FixCSPHPartners::reserve(int n)
+{
+  if (n <= maxpartner) return;
+  reallocate(atom->nmax, n);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::reallocate(int nmax, int newmax)
+{
+  memory->grow(npartner, nmax, "csph/partners:npartner");
+  if (newmax == maxpartner) {
+    memory->grow(partner, nmax, maxpartner, "csph/partners:partner");
+    memory->grow(weight, nmax, 3 * maxpartner, "csph/partners:weight");
+    return;
+  }
+  // the second index changes: copy row by row into fresh arrays
+  tagint **new_partner;
+  double **new_weight;
+  memory->create(new_partner, nmax, newmax, "csph/partners:partner");
+  memory->create(new_weight, nmax, 3 * newmax, "csph/partners:weight");
+  const int nold = partner ? atom->nlocal : 0;
+  for (int i = 0; i < nold && i < nmax; i++) {
+    std::memcpy(new_partner[i], partner[i], sizeof(tagint) * npartner[i]);
+    std::memcpy(new_weight[i], weight[i], sizeof(double) * 3 * npartner[i]);
+  }
+  memory->destroy(partner);
+  memory->destroy(weight);
+  partner = new_partner;
+  weight = new_weight;
+  maxpartner = newmax;
+  maxexchange = 1 + 4 * maxpartner;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::grow_arrays(int nmax)
+{
+  reallocate(nmax, maxpartner);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
+{
+  npartner[j] = npartner[i];
+  std::memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
+  std::memcpy(weight[j], weight[i], sizeof(double) * 3 * npartner[i]);
+}
+
+/* ----------------------------------------------------------------------
+   atoms created after the reference configuration was built have none
+------------------------------------------------------------------------- */
+
+void FixCSPHPartners::set_arrays(int i)
+{
+  npartner[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   record of one atom: count, then ID and 3 weights per partner
+------------------------------------------------------------------------- */
+
+int FixCSPHPartners::pack_record(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = npartner[i];
+  for (int k = 0; k < npartner[i]; k++) {
+    buf[m++] = ubuf(partner[i][k]).d;
+    for (int d = 0; d < 3; d++) buf[m++] = weight[i][3 * k + d];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::unpack_record(int i, const double *buf)
+{
+  int m = 0;
+  npartner[i] = static_cast<int>(buf[m++]);
+  if (npartner[i] > maxpartner)
+    error->one(FLERR, "Fix CSPH/PARTNERS: atom {} brings {} partners, more than the {} reserved",
+               atom->tag[i], npartner[i], maxpartner);
+  for (int k = 0; k < npartner[i]; k++) {
+    partner[i][k] = (tagint) ubuf(buf[m++]).i;
+    for (int d = 0; d < 3; d++) weight[i][3 * k + d] = buf[m++];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::pack_exchange(int i, double *buf)
+{
+  return pack_record(i, buf);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::unpack_exchange(int nlocal, double *buf)
+{
+  return unpack_record(nlocal, buf);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[2] = {double(built), double(maxpartner)};
+  int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), 2, fp);
+}
+
+/* ----------------------------------------------------------------------
+   global state comes before the per-atom records: size the arrays for them
+------------------------------------------------------------------------- */
+
+void FixCSPHPartners::restart(char *buf)
+{
+  const auto *list = (double *) buf;
+  built = static_cast<int>(list[0]);
+  reserve(static_cast<int>(list[1]));
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::pack_restart(int i, double *buf)
+{
+  // first value is the record length including itself, as other fixes skip by it
+  const int m = pack_record(i, buf + 1);
+  buf[0] = m + 1;
+  return m + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  unpack_record(nlocal, &extra[nlocal][m + 1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::size_restart(int i)
+{
+  return 2 + 4 * npartner[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::maxsize_restart()
+{
+  return 2 + 4 * maxpartner;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixCSPHPartners::memory_usage()
+{
+  const double nmax = atom->nmax;
+  return nmax * (sizeof(int) + maxpartner * (sizeof(tagint) + 3 * sizeof(double)));
+}

@@ -1,0 +1,436 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "pair_csph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "csph_material_reader.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_csph_partners.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+
+using namespace LAMMPS_NS;
+using CSPH::Vec3;
+
+// below this reciprocal condition number a correction matrix is treated as singular
+static constexpr double RCOND_MIN = 1.0e-8;
+static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
+
+/* ---------------------------------------------------------------------- */
+
+PairCSPH::PairCSPH(LAMMPS *lmp) :
+    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), list(nullptr), defgrad(nullptr),
+    nmax_state(0), partner_offset(nullptr), partner_index(nullptr), maxindex(0)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  manybody_flag = 1;
+  one_coeff = 0;
+  centroidstressflag = CENTROID_NOTAVAIL;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairCSPH::~PairCSPH()
+{
+  if (fix_partners && modify->get_fix_by_id(PARTNER_FIX_ID)) modify->delete_fix(PARTNER_FIX_ID);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(support_radius);
+  }
+  memory->destroy(defgrad);
+  memory->destroy(partner_offset);
+  memory->destroy(partner_index);
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string PairCSPH::command() const
+{
+  return fmt::format("Pair style {}", force->pair_style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(support_radius, n, "pair:support_radius");
+  for (int i = 0; i < n; i++) {
+    support_radius[i] = 0.0;
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
+  }
+  materials.assign(n, CSPH::Material());
+}
+
+/* ----------------------------------------------------------------------
+   pair_style csph/... [kernel cubic|wendland] [active x|y|z|xy|xz|yz|xyz]
+------------------------------------------------------------------------- */
+
+void PairCSPH::settings(int narg, char **arg)
+{
+  auto type = CSPH::KernelType::CUBIC_SPLINE;
+  const bool three_d = domain->dimension == 3;
+  bool flags[3] = {true, true, three_d};
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, iarg, "{}: missing value after {}", command(), key);
+    const std::string value = arg[iarg + 1];
+    if (key == "kernel") {
+      if (value == "cubic")
+        type = CSPH::KernelType::CUBIC_SPLINE;
+      else if (value == "wendland")
+        type = CSPH::KernelType::WENDLAND_C2;
+      else
+        error->all(FLERR, iarg + 1, "{}: unknown kernel {}; expected cubic or wendland", command(),
+                   value);
+    } else if (key == "active") {
+      bool valid = !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
+      for (int d = 0; d < 3; d++) {
+        flags[d] = value.find("xyz"[d]) != std::string::npos;
+        if (std::count(value.begin(), value.end(), "xyz"[d]) > 1) valid = false;
+      }
+      if (!valid)
+        error->all(FLERR, iarg + 1, "{}: invalid active directions {}; expected {}", command(),
+                   value, three_d ? "x, y, z, xy, xz, yz or xyz" : "x, y or xy (2d simulation)");
+    } else {
+      error->all(FLERR, iarg, "{}: unknown keyword {}; expected kernel or active", command(), key);
+    }
+  }
+  active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
+  kernel = CSPH::Kernel(type, active.count());
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J <model> <parameters> support R
+   pair_coeff I J file <material file> <entry> support R
+   the material of a particle is that of its own type: only I = J is set
+------------------------------------------------------------------------- */
+
+void PairCSPH::coeff(int narg, char **arg)
+{
+  const std::string cmd = fmt::format("Pair_coeff for {}", force->pair_style);
+  if (narg < 3) utils::missing_cmd_args(FLERR, cmd, error);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const std::vector<std::string> words(arg + 2, arg + narg);
+  const CSPHMaterialReader reader(lmp, cmd);
+  CSPH::Material material;
+  size_t pos = 0;
+  if (words[0] == "file") {
+    if (words.size() < 3) error->all(FLERR, "{}: expected file <filename> <entry>", cmd);
+    material = reader.read_file(words[1], words[2]);
+    pos = 3;
+  } else {
+    material = reader.parse(words, pos, "in pair_coeff");
+  }
+  double support = 0.0;
+  while (pos < words.size()) {
+    if (words[pos] != "support")
+      error->all(FLERR, int(pos) + 2, "{}: unknown keyword {}; expected support", cmd,
+                 words[pos]);
+    support = reader.positive_value(words, pos, "in pair_coeff");
+    pos += 2;
+  }
+  if (support <= 0.0) error->all(FLERR, "{}: missing 'support <radius>'", cmd);
+
+  int count = 0;
+  for (int t = std::max(ilo, jlo); t <= std::min(ihi, jhi); t++, count++) {
+    materials[t] = material;
+    support_radius[t] = support;
+    setflag[t][t] = 1;
+  }
+  if (count == 0)
+    error->all(FLERR, "{}: a particle's material is that of its own type: use I = J "
+               "(e.g. pair_coeff 1 1 or * *), got {} {}", cmd, arg[0], arg[1]);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::init_style()
+{
+  if (!atom->style_match("csph")) error->all(FLERR, "{} requires atom style csph", command());
+  if (force->newton_pair == 0)
+    error->all(FLERR, "{} requires newton pair on: forces on ghost partners are summed back "
+               "to their owners", command());
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "{} requires an atom map, see atom_modify", command());
+  if (domain->dimension == 2 && active[2])
+    error->all(FLERR, "{}: z cannot be active in a 2d simulation", command());
+
+  if (!fix_partners) {
+    fix_partners = dynamic_cast<FixCSPHPartners *>(modify->get_fix_by_id(PARTNER_FIX_ID));
+    if (!fix_partners)
+      fix_partners = dynamic_cast<FixCSPHPartners *>(
+          modify->add_fix(fmt::format("{} all CSPH/PARTNERS", PARTNER_FIX_ID)));
+  }
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairCSPH::init_one(int i, int j)
+{
+  return std::max(support_radius[i], support_radius[j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ----------------------------------------------------------------------
+   the reference configuration is the one of the first run
+------------------------------------------------------------------------- */
+
+void PairCSPH::setup()
+{
+  if (!fix_partners->is_built()) build_partners();
+  grow_state();
+}
+
+/* ----------------------------------------------------------------------
+   partners of owned atom j: atoms within its support radius in the
+   reference configuration (x0), found among the current neighbors
+------------------------------------------------------------------------- */
+
+int PairCSPH::find_candidates(int j, std::vector<int> &found, std::vector<Vec3> &offsets)
+{
+  double **x0 = atom->x0;
+  const tagint *tag = atom->tag;
+  const double support = support_radius[atom->type[j]];
+  const int *neighbors = list->firstneigh[j];
+  found.clear();
+  for (int n = 0; n < list->numneigh[j]; n++) {
+    const int k = neighbors[n] & NEIGHMASK;
+    if (tag[k] == tag[j]) continue;
+    double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
+    domain->minimum_image(FLERR, delta);
+    const Vec3 offset = active.project(Vec3(delta[0], delta[1], delta[2]));
+    if (offset.norm() >= support) continue;
+    found.push_back(k);
+    offsets.push_back(offset);
+  }
+  // ascending IDs make every sum independent of how atoms are distributed over processes
+  std::vector<int> order(found.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return tag[found[a]] < tag[found[b]]; });
+  std::vector<int> sorted_found(found.size());
+  std::vector<Vec3> sorted_offsets(found.size());
+  const size_t base = offsets.size() - found.size();
+  for (size_t n = 0; n < order.size(); n++) {
+    sorted_found[n] = found[order[n]];
+    sorted_offsets[n] = offsets[base + order[n]];
+  }
+  found.swap(sorted_found);
+  std::copy(sorted_offsets.begin(), sorted_offsets.end(), offsets.begin() + base);
+  return (int) found.size();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::build_partners()
+{
+  neighbor->build_one(list);
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  const double *vfrac = atom->vfrac;
+
+  std::vector<int> count(nlocal), found;
+  std::vector<int> partners;
+  std::vector<Vec3> offsets;
+  int mymax = 0;
+  for (int j = 0; j < nlocal; j++) {
+    count[j] = find_candidates(j, found, offsets);
+    partners.insert(partners.end(), found.begin(), found.end());
+    mymax = std::max(mymax, count[j]);
+  }
+  int maxpartner = 0;
+  MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
+  fix_partners->reserve(maxpartner);
+
+  std::vector<double> volumes;
+  std::vector<Vec3> weights;
+  for (int j = 0, first = 0; j < nlocal; first += count[j], j++) {
+    const int n = count[j];
+    const double support = support_radius[atom->type[j]];
+    if (n == 0)
+      error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(),
+                 tag[j], support);
+    volumes.resize(n);
+    weights.resize(n);
+    for (int k = 0; k < n; k++) volumes[k] = vfrac[partners[first + k]];
+    const double rcond = CSPH::corrected_gradient_weights(kernel, support, active, n,
+                                                          &offsets[first], volumes.data(),
+                                                          weights.data());
+    if (rcond < RCOND_MIN)
+      error->one(FLERR, "{}: gradient correction matrix of atom {} is singular (reciprocal "
+                 "condition {:.3g}) with {} partners within support {}: the partners are too few "
+                 "or lie on a line or plane; increase the support radius, or use the active "
+                 "keyword for a 1-D or 2-D body", command(), tag[j], rcond, n, support);
+    fix_partners->npartner[j] = n;
+    for (int k = 0; k < n; k++) {
+      fix_partners->partner[j][k] = tag[partners[first + k]];
+      for (int d = 0; d < 3; d++) fix_partners->weight[j][3 * k + d] = weights[k][d];
+    }
+  }
+  fix_partners->mark_built();
+}
+
+/* ----------------------------------------------------------------------
+   map partner IDs to local indices; needed after every reneighboring
+------------------------------------------------------------------------- */
+
+void PairCSPH::refresh_partner_indices()
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  memory->grow(partner_offset, nlocal + 1, "pair:partner_offset");
+  partner_offset[0] = 0;
+  for (int j = 0; j < nlocal; j++) partner_offset[j + 1] = partner_offset[j] + fix_partners->npartner[j];
+  if (partner_offset[nlocal] > maxindex) {
+    maxindex = partner_offset[nlocal];
+    memory->grow(partner_index, maxindex, "pair:partner_index");
+  }
+  for (int j = 0; j < nlocal; j++) {
+    const int n = fix_partners->npartner[j];
+    if (n == 0)
+      error->one(FLERR, "{}: atom {} has no reference partners: atoms created after the first "
+                 "run are not part of the reference configuration", command(), tag[j]);
+    int *index = partner_index + partner_offset[j];
+    for (int k = 0; k < n; k++) {
+      const tagint id = fix_partners->partner[j][k];
+      const int m = atom->map(id);
+      if (m < 0)
+        error->one(FLERR, "{}: partner {} of atom {} is outside the ghost region at step {} (ghost "
+                   "cutoff {}): the body deformed beyond it; raise it with comm_modify cutoff",
+                   command(), id, tag[j], update->ntimestep, comm->get_comm_cutoff());
+      index[k] = domain->closest_image(j, m);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::grow_state()
+{
+  if (atom->nmax <= nmax_state) return;
+  nmax_state = atom->nmax;
+  memory->grow(defgrad, nmax_state, 9, "pair:defgrad");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::set_rho(int i, double J) const
+{
+  atom->rho[i] = atom->rmass[i] / (J * atom->vfrac[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&setflag[i][i], sizeof(int), 1, fp);
+    if (!setflag[i][i]) continue;
+    const int model = static_cast<int>(materials[i].model);
+    fwrite(&model, sizeof(int), 1, fp);
+    fwrite(&materials[i].kappa, sizeof(double), 1, fp);
+    fwrite(&materials[i].mu, sizeof(double), 1, fp);
+    fwrite(&support_radius[i], sizeof(double), 1, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
+    if (!setflag[i][i]) continue;
+    int model = 0;
+    double values[3] = {0.0, 0.0, 0.0};
+    if (me == 0) {
+      utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, values, sizeof(double), 3, fp, nullptr, error);
+    }
+    MPI_Bcast(&model, 1, MPI_INT, 0, world);
+    MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
+    materials[i].model = static_cast<CSPH::MaterialModel>(model);
+    materials[i].kappa = values[0];
+    materials[i].mu = values[1];
+    support_radius[i] = values[2];
+  }
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::write_restart_settings(FILE *fp)
+{
+  int values[4] = {static_cast<int>(kernel.type()), active[0], active[1], active[2]};
+  fwrite(values, sizeof(int), 4, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::read_restart_settings(FILE *fp)
+{
+  int values[4] = {0, 1, 1, 1};
+  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(int), 4, fp, nullptr, error);
+  MPI_Bcast(values, 4, MPI_INT, 0, world);
+  active = CSPH::ActiveDims(values[1], values[2], values[3]);
+  kernel = CSPH::Kernel(static_cast<CSPH::KernelType>(values[0]), active.count());
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairCSPH::memory_usage()
+{
+  double bytes = Pair::memory_usage();
+  bytes += 9.0 * nmax_state * sizeof(double);
+  bytes += (double) maxindex * sizeof(int) + (atom->nlocal + 1.0) * sizeof(int);
+  return bytes;
+}

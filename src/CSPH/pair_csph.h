@@ -1,0 +1,80 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_CSPH_H
+#define LMP_PAIR_CSPH_H
+
+#include "pair.h"
+
+#include "csph_material.h"
+
+namespace LAMMPS_NS {
+
+// Shared base of the CSPH pair styles: kernel and active directions (pair_style arguments),
+// material law and support radius per atom type (pair_coeff), the reference partner store
+// and the map from partner IDs to local indices. Derived styles implement compute().
+class PairCSPH : public Pair {
+ public:
+  PairCSPH(class LAMMPS *);
+  ~PairCSPH() override;
+
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void init_list(int, class NeighList *) override;
+  void setup() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double memory_usage() override;
+
+  // read access for computes and fixes
+  const CSPH::Material &material(int type) const { return materials[type]; }
+  double support(int type) const { return support_radius[type]; }
+  const CSPH::ActiveDims &active_dims() const { return active; }
+  class FixCSPHPartners *partner_store() const { return fix_partners; }
+  // local indices (closest image) of the partners of owned atom i, valid until reneighboring
+  const int *partner_indices(int i) const { return partner_index + partner_offset[i]; }
+  // deformation gradient of owned atom i at the last force evaluation, row-major
+  const double *deformation_gradient(int i) const { return defgrad[i]; }
+
+ protected:
+  CSPH::Kernel kernel;
+  CSPH::ActiveDims active;
+  std::vector<CSPH::Material> materials;    // per atom type, index 0 unused
+  double *support_radius;                   // per atom type
+  class FixCSPHPartners *fix_partners;
+  class NeighList *list;
+  double **defgrad;    // per owned atom, 9 values
+  int nmax_state;
+
+  std::string command() const;
+  void refresh_partner_indices();
+  void grow_state();
+  void set_rho(int i, double J) const;
+
+ private:
+  int *partner_offset;    // per owned atom, into partner_index
+  int *partner_index;
+  int maxindex;
+
+  void allocate();
+  void build_partners();
+  int find_candidates(int, std::vector<int> &, std::vector<CSPH::Vec3> &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,1 @@
+# CSPH tests
