@@ -19,6 +19,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_cell_list.h"
 #include "csph_material_reader.h"
 #include "domain.h"
 #include "error.h"
@@ -26,13 +27,12 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
-#include <numeric>
 
 using namespace LAMMPS_NS;
 using CSPH::Vec3;
@@ -44,7 +44,7 @@ static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
 /* ---------------------------------------------------------------------- */
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
-    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), list(nullptr), defgrad(nullptr),
+    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr),
     nmax_state(0), partner_offset(nullptr), partner_index(nullptr), maxindex(0)
 {
   single_enable = 0;
@@ -198,7 +198,15 @@ void PairCSPH::init_style()
       fix_partners = dynamic_cast<FixCSPHPartners *>(
           modify->add_fix(fmt::format("{} all CSPH/PARTNERS", PARTNER_FIX_ID)));
   }
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // the minimum image of a reference offset must be unique
+  for (int d = 0; d < domain->dimension; d++) {
+    const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+    double max_support = 0.0;
+    for (int t = 1; t <= atom->ntypes; t++) max_support = std::max(max_support, support_radius[t]);
+    if (periodic[d] && domain->prd[d] <= 2.0 * max_support)
+      error->all(FLERR, "{}: periodic box length {} in {} must exceed twice the largest support "
+                 "radius {}", command(), domain->prd[d], "xyz"[d], max_support);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -206,13 +214,6 @@ void PairCSPH::init_style()
 double PairCSPH::init_one(int i, int j)
 {
   return std::max(support_radius[i], support_radius[j]);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCSPH::init_list(int /*id*/, NeighList *ptr)
-{
-  list = ptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -226,59 +227,68 @@ void PairCSPH::setup()
 }
 
 /* ----------------------------------------------------------------------
-   partners of owned atom j: atoms within its support radius in the
-   reference configuration (x0), found among the current neighbors
+   partners of owned atom j: other atoms within its support radius in the
+   reference configuration (x0, minimum image), in ascending ID order so
+   that every sum is independent of how atoms are spread over processes
 ------------------------------------------------------------------------- */
 
-int PairCSPH::find_candidates(int j, std::vector<int> &found, std::vector<Vec3> &offsets)
+int PairCSPH::find_partners(int j, const CSPH::CellList &cells, std::vector<int> &found,
+                            std::vector<Vec3> &offsets) const
 {
   double **x0 = atom->x0;
   const tagint *tag = atom->tag;
   const double support = support_radius[atom->type[j]];
-  const int *neighbors = list->firstneigh[j];
-  found.clear();
-  for (int n = 0; n < list->numneigh[j]; n++) {
-    const int k = neighbors[n] & NEIGHMASK;
+  std::vector<int> near;
+  cells.near({x0[j][0], x0[j][1], x0[j][2]}, near);
+  std::vector<std::pair<tagint, int>> inside;
+  for (const int k : near) {
     if (tag[k] == tag[j]) continue;
     double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
     domain->minimum_image(FLERR, delta);
-    const Vec3 offset = active.project(Vec3(delta[0], delta[1], delta[2]));
-    if (offset.norm() >= support) continue;
+    if (active.project(Vec3(delta[0], delta[1], delta[2])).norm() < support)
+      inside.emplace_back(tag[k], k);
+  }
+  // ghost images of one atom share its ID: keep one
+  std::sort(inside.begin(), inside.end());
+  inside.erase(std::unique(inside.begin(), inside.end(),
+                           [](const auto &a, const auto &b) { return a.first == b.first; }),
+               inside.end());
+  for (const auto &entry : inside) {
+    const int k = entry.second;
+    double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
+    domain->minimum_image(FLERR, delta);
     found.push_back(k);
-    offsets.push_back(offset);
+    offsets.push_back(active.project(Vec3(delta[0], delta[1], delta[2])));
   }
-  // ascending IDs make every sum independent of how atoms are distributed over processes
-  std::vector<int> order(found.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return tag[found[a]] < tag[found[b]]; });
-  std::vector<int> sorted_found(found.size());
-  std::vector<Vec3> sorted_offsets(found.size());
-  const size_t base = offsets.size() - found.size();
-  for (size_t n = 0; n < order.size(); n++) {
-    sorted_found[n] = found[order[n]];
-    sorted_offsets[n] = offsets[base + order[n]];
-  }
-  found.swap(sorted_found);
-  std::copy(sorted_offsets.begin(), sorted_offsets.end(), offsets.begin() + base);
-  return (int) found.size();
+  return (int) inside.size();
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   reference partners and their corrected-gradient weights, once
+   candidates are the owned and ghost atoms, binned by reference position
+------------------------------------------------------------------------- */
 
 void PairCSPH::build_partners()
 {
-  neighbor->build_one(list);
   const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
   const tagint *tag = atom->tag;
   const double *vfrac = atom->vfrac;
 
-  std::vector<int> count(nlocal), found;
-  std::vector<int> partners;
+  double max_support = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) max_support = std::max(max_support, support_radius[t]);
+  std::vector<std::array<double, 3>> reference(nall);
+  for (int i = 0; i < nall; i++)
+    for (int d = 0; d < 3; d++) reference[i][d] = atom->x0[i][d];
+  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
+                            domain->zperiodic != 0};
+  const CSPH::CellList cells(reference, max_support, periodic, domain->boxlo, domain->boxhi);
+
+  std::vector<int> count(nlocal), partners;
   std::vector<Vec3> offsets;
   int mymax = 0;
   for (int j = 0; j < nlocal; j++) {
-    count[j] = find_candidates(j, found, offsets);
-    partners.insert(partners.end(), found.begin(), found.end());
+    count[j] = find_partners(j, cells, partners, offsets);
     mymax = std::max(mymax, count[j]);
   }
   int maxpartner = 0;

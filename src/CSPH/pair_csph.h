@@ -18,6 +18,10 @@
 
 #include "csph_material.h"
 
+namespace CSPH {
+class CellList;
+}
+
 namespace LAMMPS_NS {
 
 // Shared base of the CSPH pair styles: kernel and active directions (pair_style arguments),
@@ -32,7 +36,6 @@ class PairCSPH : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
-  void init_list(int, class NeighList *) override;
   void setup() override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -56,7 +59,6 @@ class PairCSPH : public Pair {
   std::vector<CSPH::Material> materials;    // per atom type, index 0 unused
   double *support_radius;                   // per atom type
   class FixCSPHPartners *fix_partners;
-  class NeighList *list;
   double **defgrad;    // per owned atom, 9 values
   int nmax_state;
 
@@ -72,7 +74,8 @@ class PairCSPH : public Pair {
 
   void allocate();
   void build_partners();
-  int find_candidates(int, std::vector<int> &, std::vector<CSPH::Vec3> &);
+  int find_partners(int, const CSPH::CellList &, std::vector<int> &,
+                    std::vector<CSPH::Vec3> &) const;
 };
 
 }    // namespace LAMMPS_NS
