@@ -1,1 +1,56 @@
-# CSPH tests
+# CSPH tests: LAMMPS-independent numerics, physics through a LAMMPS instance, LAMMPS's own
+# force-style harness on the CSPH styles, examples against analytic solutions, and MPI.
+# All carry the label "csph": ctest -L csph.
+
+set(CSPH_TEST_ENV "LAMMPS_POTENTIALS=${CMAKE_SOURCE_DIR}/potentials" "OMP_NUM_THREADS=1"
+    "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_rmaps_base_oversubscribe=1")
+
+function(csph_add_test name)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS csph ENVIRONMENT "${CSPH_TEST_ENV}")
+endfunction()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/numerics/CMakeLists.txt")
+  add_subdirectory(numerics)
+endif()
+
+# physics through LAMMPS
+foreach(name tlsph)
+  add_executable(test_csph_${name} physics/test_csph_${name}.cpp)
+  target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
+  target_include_directories(test_csph_${name} PRIVATE physics)
+  csph_add_test(CSPH:physics:${name} test_csph_${name})
+endforeach()
+
+# LAMMPS's force-style harness
+set(CSPH_HARNESS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/force-styles/tests")
+file(GLOB CSPH_PAIR_YAML CONFIGURE_DEPENDS "${CSPH_HARNESS_DIR}/manybody-pair-*.yaml")
+foreach(yaml ${CSPH_PAIR_YAML})
+  get_filename_component(name ${yaml} NAME_WE)
+  csph_add_test(CSPH:harness:${name} test_pair_style ${yaml} -d ${CSPH_HARNESS_DIR})
+endforeach()
+file(GLOB CSPH_FIX_YAML CONFIGURE_DEPENDS "${CSPH_HARNESS_DIR}/fix-timestep-*.yaml")
+foreach(yaml ${CSPH_FIX_YAML})
+  get_filename_component(name ${yaml} NAME_WE)
+  csph_add_test(CSPH:harness:${name} test_fix_timestep ${yaml} -d ${CSPH_HARNESS_DIR})
+endforeach()
+
+# whole runs: examples against analytic solutions, MPI rank-count invariance
+find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
+set(CSPH_PYTHON /usr/bin/python3)
+csph_add_test(CSPH:example:bar1d_convergence ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_bar1d.py $<TARGET_FILE:lmp>
+              ${CMAKE_SOURCE_DIR}/examples/bar1d)
+csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
+
+# everything the suite runs, so that one build target prepares it
+add_custom_target(csph-tests)
+add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)
+foreach(name tlsph)
+  add_dependencies(csph-tests test_csph_${name})
+endforeach()
+if(TARGET test_csph_kernel)
+  add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material)
+endif()

@@ -125,6 +125,7 @@ void ComputeCSPHAtom::fill(int i, double *row) const
 void ComputeCSPHAtom::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
+  if (!pair) error->all(FLERR, "Compute csph/atom {} used before a run set it up", id);
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(values);

@@ -291,7 +291,9 @@ TEST_P(CorrectionTest, HeldDirectionsGetNoWeight)
     const Weights w = weights_at(k, c, c.index(s.i, s.j, s.k), SUPPORT);
     for (const Vec3 &g : w.G)
       for (int d = 0; d < 3; ++d)
-        if (!c.active[d]) EXPECT_EQ(g[d], 0.0);
+        if (!c.active[d]) {
+          EXPECT_EQ(g[d], 0.0);
+        }
   }
 }
 
@@ -313,7 +315,13 @@ TEST_P(CorrectionTest, InvariantToVolumeScaleAndCovariantToLengthScale)
     std::vector<Vec3> G2(m);
     const double r2 = CSPH::corrected_gradient_weights(k, SUPPORT, c.active, m, w.nb.offset.data(),
                                                        V2.data(), G2.data());
-    EXPECT_NEAR(r2, w.rcond, 1e-12);
+    // In 1-D and 2-D the correction matrix carries an identity block on the held directions,
+    // so its condition number depends on the absolute scale of the volumes; only in 3-D is the
+    // reciprocal condition invariant to a common volume factor.
+    if (dim() == 3) {
+      EXPECT_NEAR(r2, w.rcond, 1e-12);
+    }
+    EXPECT_GT(r2, 0.0);
 
     std::vector<Vec3> d3(w.nb.offset);
     std::vector<double> V3(w.nb.volume);
@@ -335,11 +343,8 @@ TEST_P(CorrectionTest, UnperturbedInteriorHasZeroSelfWeight)
   // on a regular lattice the neighbourhood of an interior particle is point symmetric, so the
   // weights of opposite partners cancel and the self weight vanishes
   const Kernel k = kernel();
-  const Cloud c = make_cloud(active(), N, DX, 0.0, SEED);
-  for (double v : {1.0}) (void)v;
-  std::vector<double> uniform(c.volume.size(), std::pow(DX, dim()));
-  Cloud cu = c;
-  cu.volume = uniform;
+  Cloud cu = make_cloud(active(), N, DX, 0.0, SEED);
+  for (double &v : cu.volume) v = std::pow(DX, dim());
   const Site s = sites(dim())[0];
   const Weights w = weights_at(k, cu, cu.index(s.i, s.j, s.k), SUPPORT);
   EXPECT_GT(w.rcond, 0.0);
@@ -507,7 +512,9 @@ TEST_P(CorrectionTest, KernelCorrectionReproducesConstantAndLinearFields)
     EXPECT_LT((sum_lin - u(pt.second)).norm(), 1e-12 * (1.0 + A.norm() + b.norm()));
     EXPECT_LT(first_moment.norm(), 1e-13);
     for (int d = 0; d < 3; ++d)
-      if (!c.active[d]) EXPECT_EQ(e.kc.beta[d], 0.0);
+      if (!c.active[d]) {
+        EXPECT_EQ(e.kc.beta[d], 0.0);
+      }
   }
 }
 

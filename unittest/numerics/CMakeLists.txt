@@ -1,0 +1,36 @@
+# Unit tests of the LAMMPS-independent CSPH numerics headers (kernel, corrections, materials).
+# Pure googletest executables: they include the headers from src/CSPH and need only Eigen.
+
+# googletest: prefer the targets of LAMMPS's bundled googletest (unittest/ of the LAMMPS tree
+# defines gtest_main and the aliases GTest::GTest/GTest::GMock/GTest::GTestMain), else the
+# system package.
+if(TARGET gtest_main)
+  set(_csph_gtest_main gtest_main)
+elseif(TARGET GTest::gtest_main)
+  set(_csph_gtest_main GTest::gtest_main)
+elseif(TARGET GTest::GTestMain)
+  set(_csph_gtest_main GTest::GTestMain)
+else()
+  find_package(GTest REQUIRED)
+  if(TARGET GTest::gtest_main)
+    set(_csph_gtest_main GTest::gtest_main)
+  else()
+    set(_csph_gtest_main GTest::Main)
+  endif()
+endif()
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+
+set(_csph_numerics_include "${CMAKE_SOURCE_DIR}/src/CSPH")
+
+foreach(_name kernel correction material)
+  set(_target test_csph_${_name})
+  add_executable(${_target} ${_target}.cpp)
+  target_compile_features(${_target} PRIVATE cxx_std_17)
+  target_include_directories(${_target} PRIVATE "${_csph_numerics_include}")
+  target_link_libraries(${_target} PRIVATE ${_csph_gtest_main} Eigen3::Eigen)
+  add_test(NAME CSPH:numerics:${_name} COMMAND ${_target})
+  set_tests_properties(CSPH:numerics:${_name} PROPERTIES LABELS csph)
+endforeach()

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""The 1-D bar of examples/bar1d against its analytic solution: the rms error of the free-end
+displacement must be small at 40 particles and fall with resolution, and the total energy
+must stay put.  Usage: check_bar1d.py <lmp> <examples/bar1d>"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+lmp, folder = (os.path.abspath(p) for p in sys.argv[1:3])
+LINE = re.compile(r"CSPH bar1d N (\d+): rms\(u_B - exact\)/u_max = ([0-9.eE+-]+) .* energy "
+                  r"change ([0-9.eE+-]+)")
+results = {}
+with tempfile.TemporaryDirectory() as scratch:
+    for n in (40, 80, 160):
+        run = subprocess.run([lmp, "-in", os.path.join(folder, "in.bar1d"), "-var", "N", str(n),
+                              "-var", "out", os.path.join(scratch, f"bar{n}.dat"),
+                              "-log", "none", "-nocite"], cwd=scratch, capture_output=True,
+                             text=True, check=True)
+        match = LINE.search(run.stdout)
+        if not match:
+            sys.exit(f"no result line in the output of N={n}:\n{run.stdout[-2000:]}")
+        results[n] = (float(match.group(2)), float(match.group(3)))
+        print(f"N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}")
+
+failures = []
+if not results[40][0] < 0.09:
+    failures.append(f"rms error at N=40 is {results[40][0]}, expected < 0.09 (prototype 0.074)")
+for coarse, fine in ((40, 80), (80, 160)):
+    if not results[fine][0] < 0.6 * results[coarse][0]:
+        failures.append(f"rms error does not fall from N={coarse} to N={fine}")
+    if not abs(results[fine][1]) < abs(results[coarse][1]):
+        failures.append(f"energy change does not fall from N={coarse} to N={fine}")
+for n, (_, drift) in results.items():
+    if not abs(drift) < 3.0e-3:
+        failures.append(f"energy change {drift} at N={n} exceeds 3e-3")
+print("\n".join(failures) if failures else "bar1d: all checks passed")
+sys.exit(1 if failures else 0)

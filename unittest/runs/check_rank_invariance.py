@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Runs in.rank_invariance on 1, 2 and 4 MPI ranks and requires the same final positions and
+velocities to round-off.  Usage: check_rank_invariance.py <mpirun> <lmp> <input>"""
+import os
+import subprocess
+import sys
+import tempfile
+
+# Open MPI refuses root (CI runs as root) unless told twice
+os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+mpirun = sys.argv[1]
+lmp, script = (os.path.abspath(p) for p in sys.argv[2:4])
+
+
+def final_state(ranks, scratch):
+    out = os.path.join(scratch, f"final{ranks}.dump")
+    subprocess.run([mpirun, "--oversubscribe", "-np", str(ranks), lmp, "-in", script, "-var",
+                    "out", out, "-log", "none", "-screen", "none", "-nocite"], cwd=scratch,
+                   check=True)
+    with open(out) as dump:
+        lines = dump.read().split("ITEM: ATOMS")[1].strip().splitlines()[1:]
+    # key: the reference position (lattice site), the same atom whatever its ID
+    return {tuple(round(float(v), 6) for v in w[:3]): [float(v) for v in w[3:]]
+            for w in (line.split() for line in lines)}
+
+
+with tempfile.TemporaryDirectory() as scratch:
+    states = {ranks: final_state(ranks, scratch) for ranks in (1, 2, 4)}
+serial = states[1]
+scale = max(abs(v) for values in serial.values() for v in values)
+failures = []
+for ranks in (2, 4):
+    if set(states[ranks]) != set(serial):
+        failures.append(f"{ranks} ranks: atoms differ")
+        continue
+    worst = max(abs(a - b) for i in serial for a, b in zip(serial[i], states[ranks][i]))
+    moved = max(abs(a - b) for i in serial for a, b in zip(serial[i][:3], states[ranks][i][:3]))
+    print(f"{ranks} ranks vs 1: largest difference {worst:.3e} (positions {moved:.3e}), "
+          f"scale {scale:.3e}")
+    if worst > 1.0e-10 * scale:
+        failures.append(f"{ranks} ranks differ from 1 rank by {worst}")
+print("\n".join(failures) if failures else "rank invariance: all checks passed")
+sys.exit(1 if failures else 0)
