@@ -15,7 +15,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/numerics/CMakeLists.txt")
 endif()
 
 # physics through LAMMPS
-foreach(name tlsph)
+foreach(name tlsph errors)
   add_executable(test_csph_${name} physics/test_csph_${name}.cpp)
   target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
   target_include_directories(test_csph_${name} PRIVATE physics)
@@ -48,7 +48,7 @@ csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
 # everything the suite runs, so that one build target prepares it
 add_custom_target(csph-tests)
 add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)
-foreach(name tlsph)
+foreach(name tlsph errors)
   add_dependencies(csph-tests test_csph_${name})
 endforeach()
 if(TARGET test_csph_kernel)

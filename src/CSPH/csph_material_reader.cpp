@@ -21,6 +21,7 @@
 #include "error.h"
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace LAMMPS_NS;
 using CSPH::Material;
@@ -46,7 +47,7 @@ double CSPHMaterialReader::positive_value(const std::vector<std::string> &words,
   const std::string &word = words[pos + 1];
   if (!utils::is_double(word))
     error->all(FLERR, "{}: {} must be a number, got '{}' {}", command, key, word, where);
-  const double value = std::stod(word);
+  const double value = std::strtod(word.c_str(), nullptr);
   if (!std::isfinite(value) || value <= 0.0)
     error->all(FLERR, "{}: {} must be positive and finite, got {} {}", command, key, word, where);
   return value;

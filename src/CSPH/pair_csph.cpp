@@ -139,7 +139,7 @@ void PairCSPH::settings(int narg, char **arg)
 void PairCSPH::coeff(int narg, char **arg)
 {
   const std::string cmd = fmt::format("Pair_coeff for {}", force->pair_style);
-  if (narg < 3) utils::missing_cmd_args(FLERR, cmd, error);
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff", error);
   if (!allocated) allocate();
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);

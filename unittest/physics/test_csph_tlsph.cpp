@@ -5,6 +5,7 @@
 #include "csph_test_fixture.h"
 
 #include "fix.h"
+#include "update.h"
 
 #include <mpi.h>
 
@@ -228,6 +229,56 @@ TEST_F(TLSPH, DataFileKeepsReferenceState)
     EXPECT_DOUBLE_EQ(lmp->atom->vfrac[m], volume[orig]);
     EXPECT_LT((reference(m) - ref[orig]).norm(), 1.0e-15);
   }
+}
+
+// a Dirichlet particle held by fix setforce + zero velocity moves exactly like one left out
+// of the integrated group; held (inactive) directions of a 1-D body stay at rest
+TEST_F(TLSPH, DirichletParticlesAndHeldDirections)
+{
+  std::vector<Vec3> final_positions[2];
+  for (int variant = 0; variant < 2; variant++) {
+    command("clear");
+    make_block(12, 1, 1, 0.0);
+    commands({"pair_style csph/tlsph active x",
+              "pair_coeff * * linear/volumetric kappa 1.0e6 support 2.0", "group left id 1",
+              "group rest subtract all left", "region right block 8.5 INF INF INF INF INF",
+              "group right region right", "velocity right set 1.0 0.3 -0.2", "timestep 1.0e-3"});
+    if (variant == 0) {
+      command("fix move rest csph/integrate");
+    } else {
+      commands({"fix move all csph/integrate", "fix hold left setforce 0.0 0.0 0.0",
+                "velocity left set 0.0 0.0 0.0"});
+    }
+    command("run 300 post no");
+    for (int i = 0; i < nlocal(); i++) final_positions[variant].push_back(position(i));
+    for (int i = 0; i < nlocal(); i++) {
+      EXPECT_EQ(position(i)[1], reference(i)[1]);
+      EXPECT_EQ(position(i)[2], reference(i)[2]);
+    }
+    const int left = lmp->atom->map(1);
+    EXPECT_EQ(position(left)[0], reference(left)[0]);
+  }
+  double largest = 0.0, moved = 0.0;
+  for (int i = 0; i < nlocal(); i++) {
+    largest = std::max(largest, (final_positions[0][i] - final_positions[1][i]).norm());
+    moved = std::max(moved, (final_positions[0][i] - reference(i)).norm());
+  }
+  EXPECT_GT(moved, 0.05);
+  EXPECT_EQ(largest, 0.0);
+}
+
+// fix csph/dt: C times the shortest partner distance over the P-wave speed
+TEST_F(TLSPH, StableTimeStepFromWaveSpeed)
+{
+  make_block(4, 4, 4, 0.0);
+  commands({"pair_style csph/tlsph", NEOHOOKEAN, "fix dt all csph/dt 0.3", "run 0 post no"});
+  const double speed = std::sqrt((1.0e6 + 4.0 / 3.0 * 1.0e5) / 1000.0);
+  EXPECT_NEAR(lmp->update->dt, 0.3 * 1.0 / speed, 1.0e-12 / speed);
+  Mat3 A = Mat3::Identity();
+  A(2, 2) = 0.8;
+  set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
+  command("run 0 post no");
+  EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
 }
 
 int main(int argc, char **argv)
