@@ -151,11 +151,21 @@ void AtomVecCSPH::pack_property_atom(int index, double *buf, int nvalues, int gr
       continue;
     }
     switch (index) {
-      case VOLUME0: buf[n] = vfrac[i]; break;
-      case VOLUME: buf[n] = rmass[i] / rho[i]; break;
-      case DENSITY0: buf[n] = rmass[i] / vfrac[i]; break;
-      case DENSITY: buf[n] = rho[i]; break;
-      default: buf[n] = x0[i][index - X0]; break;
+      case VOLUME0:
+        buf[n] = vfrac[i];
+        break;
+      case VOLUME:
+        buf[n] = rmass[i] / rho[i];
+        break;
+      case DENSITY0:
+        buf[n] = rmass[i] / vfrac[i];
+        break;
+      case DENSITY:
+        buf[n] = rho[i];
+        break;
+      default:
+        buf[n] = x0[i][index - X0];
+        break;
     }
   }
 }

@@ -89,8 +89,8 @@ void ComputeCSPHAtom::init()
 
 void ComputeCSPHAtom::fill(int i, double *row) const
 {
-  const Mat3 F = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-      pair->deformation_gradient(i));
+  const Mat3 F =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(pair->deformation_gradient(i));
   const CSPH::Material &law = pair->material(atom->type[i]);
   int n = 0;
   for (const auto quantity : quantities) {

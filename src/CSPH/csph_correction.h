@@ -29,10 +29,7 @@ class ActiveDims {
     return {flags[0] ? v[0] : 0.0, flags[1] ? v[1] : 0.0, flags[2] ? v[2] : 0.0};
   }
   // identity on the held directions, zero on the active ones
-  Mat3 held_identity() const
-  {
-    return Vec3(!flags[0], !flags[1], !flags[2]).asDiagonal();
-  }
+  Mat3 held_identity() const { return Vec3(!flags[0], !flags[1], !flags[2]).asDiagonal(); }
 
  private:
   bool flags[3];
@@ -58,18 +55,22 @@ inline double reciprocal_condition(const Mat3 &m)
 // so that sum_k (u_k - u_j) G_jk is exact for linear u, also at free surfaces and corners.
 // The self weight G_jj = -sum_k G_jk is implied by that difference form (see self_weight()).
 // offsets[k] = x_k - x_j must already be projected onto the active directions.
-// Returns the reciprocal condition number of the (dimensionless) correction matrix; the
-// weights are valid only if it is positive.
+// Returns the reciprocal condition number of the correction matrix on the active directions
+// (independent of the units of the volumes); the weights are meaningless when it is near 0.
 inline double corrected_gradient_weights(const Kernel &kernel, double support,
                                          const ActiveDims &active, int npartner,
-                                         const Vec3 *offsets, const double *volumes,
-                                         Vec3 *weights)
+                                         const Vec3 *offsets, const double *volumes, Vec3 *weights)
 {
-  Mat3 moment = active.held_identity();
+  Mat3 moment = Mat3::Zero();
   for (int k = 0; k < npartner; ++k) {
     weights[k] = volumes[k] * kernel_gradient(kernel, offsets[k], support);
     moment.noalias() += weights[k] * offsets[k].transpose();
   }
+  // the held block gets the rms singular value of the active one: it then changes neither
+  // the inverse on the active directions nor the condition number
+  const double scale = moment.norm() / std::sqrt(double(active.count()));
+  if (!(scale > 0.0)) return 0.0;
+  moment += scale * active.held_identity();
   const double rcond = reciprocal_condition(moment);
   if (rcond <= 0.0) return 0.0;
   const Mat3 correction = moment.inverse();

@@ -42,8 +42,7 @@ double CSPHMaterialReader::positive_value(const std::vector<std::string> &words,
                                           const std::string &where) const
 {
   const std::string &key = words[pos];
-  if (pos + 1 >= words.size())
-    error->all(FLERR, "{}: missing value of {} {}", command, key, where);
+  if (pos + 1 >= words.size()) error->all(FLERR, "{}: missing value of {} {}", command, key, where);
   const std::string &word = words[pos + 1];
   if (!utils::is_double(word))
     error->all(FLERR, "{}: {} must be a number, got '{}' {}", command, key, word, where);
@@ -105,8 +104,10 @@ Material CSPHMaterialReader::read_file(const std::string &filename, const std::s
   }
   MPI_Bcast(&status, 1, MPI_INT, 0, world);
   if (!status)
-    error->all(FLERR, "{}: cannot open material file {}; it is searched in the current folder "
-               "and in LAMMPS_POTENTIALS", command, filename);
+    error->all(FLERR,
+               "{}: cannot open material file {}; it is searched in the current folder "
+               "and in LAMMPS_POTENTIALS",
+               command, filename);
   int length = text.size();
   MPI_Bcast(&length, 1, MPI_INT, 0, world);
   text.resize(length);

@@ -45,8 +45,7 @@ FixCSPHDt::FixCSPHDt(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix csph/dt", error);
   courant = utils::numeric(FLERR, arg[3], false, lmp);
   if (!(courant > 0.0) || !std::isfinite(courant))
-    error->all(FLERR, 3, "Fix csph/dt: Courant factor must be positive and finite, got {}",
-               arg[3]);
+    error->all(FLERR, 3, "Fix csph/dt: Courant factor must be positive and finite, got {}", arg[3]);
   nevery = 0;
   for (int iarg = 4; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "every") != 0)
@@ -106,8 +105,7 @@ double FixCSPHDt::stable_dt() const
   for (int j = 0; j < atom->nlocal; j++) {
     if (!(mask[j] & groupbit)) continue;
     const double density = atom->rmass[j] / atom->vfrac[j];
-    const double speed =
-        std::sqrt(force->ftm2v * pair->material(type[j]).wave_modulus() / density);
+    const double speed = std::sqrt(force->ftm2v * pair->material(type[j]).wave_modulus() / density);
     const int *index = pair->partner_indices(j);
     double spacing_sq = DBL_MAX;
     for (int k = 0; k < store->npartner[j]; k++) {
@@ -119,7 +117,8 @@ double FixCSPHDt::stable_dt() const
   }
   double global_min = DBL_MAX;
   MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (global_min == DBL_MAX) error->all(FLERR, "Fix csph/dt: group {} has no atoms", group->names[igroup]);
+  if (global_min == DBL_MAX)
+    error->all(FLERR, "Fix csph/dt: group {} has no atoms", group->names[igroup]);
   return courant * global_min;
 }
 

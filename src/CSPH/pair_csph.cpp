@@ -44,8 +44,8 @@ static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
 /* ---------------------------------------------------------------------- */
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
-    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr),
-    nmax_state(0), partner_offset(nullptr), partner_index(nullptr), maxindex(0)
+    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr), nmax_state(0),
+    partner_offset(nullptr), partner_index(nullptr), maxindex(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -114,7 +114,8 @@ void PairCSPH::settings(int narg, char **arg)
         error->all(FLERR, iarg + 1, "{}: unknown kernel {}; expected cubic or wendland", command(),
                    value);
     } else if (key == "active") {
-      bool valid = !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
+      bool valid =
+          !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
       for (int d = 0; d < 3; d++) {
         flags[d] = value.find("xyz"[d]) != std::string::npos;
         if (std::count(value.begin(), value.end(), "xyz"[d]) > 1) valid = false;
@@ -159,8 +160,7 @@ void PairCSPH::coeff(int narg, char **arg)
   double support = 0.0;
   while (pos < words.size()) {
     if (words[pos] != "support")
-      error->all(FLERR, int(pos) + 2, "{}: unknown keyword {}; expected support", cmd,
-                 words[pos]);
+      error->all(FLERR, int(pos) + 2, "{}: unknown keyword {}; expected support", cmd, words[pos]);
     support = reader.positive_value(words, pos, "in pair_coeff");
     pos += 2;
   }
@@ -173,8 +173,10 @@ void PairCSPH::coeff(int narg, char **arg)
     setflag[t][t] = 1;
   }
   if (count == 0)
-    error->all(FLERR, "{}: a particle's material is that of its own type: use I = J "
-               "(e.g. pair_coeff 1 1 or * *), got {} {}", cmd, arg[0], arg[1]);
+    error->all(FLERR,
+               "{}: a particle's material is that of its own type: use I = J "
+               "(e.g. pair_coeff 1 1 or * *), got {} {}",
+               cmd, arg[0], arg[1]);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];
 }
@@ -185,8 +187,10 @@ void PairCSPH::init_style()
 {
   if (!atom->style_match("csph")) error->all(FLERR, "{} requires atom style csph", command());
   if (force->newton_pair == 0)
-    error->all(FLERR, "{} requires newton pair on: forces on ghost partners are summed back "
-               "to their owners", command());
+    error->all(FLERR,
+               "{} requires newton pair on: forces on ghost partners are summed back "
+               "to their owners",
+               command());
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "{} requires an atom map, see atom_modify", command());
   if (domain->dimension == 2 && active[2])
@@ -204,8 +208,10 @@ void PairCSPH::init_style()
     double max_support = 0.0;
     for (int t = 1; t <= atom->ntypes; t++) max_support = std::max(max_support, support_radius[t]);
     if (periodic[d] && domain->prd[d] <= 2.0 * max_support)
-      error->all(FLERR, "{}: periodic box length {} in {} must exceed twice the largest support "
-                 "radius {}", command(), domain->prd[d], "xyz"[d], max_support);
+      error->all(FLERR,
+                 "{}: periodic box length {} in {} must exceed twice the largest support "
+                 "radius {}",
+                 command(), domain->prd[d], "xyz"[d], max_support);
   }
 }
 
@@ -251,7 +257,9 @@ int PairCSPH::find_partners(int j, const CSPH::CellList &cells, std::vector<int>
   // ghost images of one atom share its ID: keep one
   std::sort(inside.begin(), inside.end());
   inside.erase(std::unique(inside.begin(), inside.end(),
-                           [](const auto &a, const auto &b) { return a.first == b.first; }),
+                           [](const auto &a, const auto &b) {
+                             return a.first == b.first;
+                           }),
                inside.end());
   for (const auto &entry : inside) {
     const int k = entry.second;
@@ -280,8 +288,7 @@ void PairCSPH::build_partners()
   std::vector<std::array<double, 3>> reference(nall);
   for (int i = 0; i < nall; i++)
     for (int d = 0; d < 3; d++) reference[i][d] = atom->x0[i][d];
-  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
-                            domain->zperiodic != 0};
+  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
   const CSPH::CellList cells(reference, max_support, periodic, domain->boxlo, domain->boxhi);
 
   std::vector<int> count(nlocal), partners;
@@ -306,14 +313,15 @@ void PairCSPH::build_partners()
     volumes.resize(n);
     weights.resize(n);
     for (int k = 0; k < n; k++) volumes[k] = vfrac[partners[first + k]];
-    const double rcond = CSPH::corrected_gradient_weights(kernel, support, active, n,
-                                                          &offsets[first], volumes.data(),
-                                                          weights.data());
+    const double rcond = CSPH::corrected_gradient_weights(
+        kernel, support, active, n, &offsets[first], volumes.data(), weights.data());
     if (rcond < RCOND_MIN)
-      error->one(FLERR, "{}: gradient correction matrix of atom {} is singular (reciprocal "
+      error->one(FLERR,
+                 "{}: gradient correction matrix of atom {} is singular (reciprocal "
                  "condition {:.3g}) with {} partners within support {}: the partners are too few "
                  "or lie on a line or plane; increase the support radius, or use the active "
-                 "keyword for a 1-D or 2-D body", command(), tag[j], rcond, n, support);
+                 "keyword for a 1-D or 2-D body",
+                 command(), tag[j], rcond, n, support);
     fix_partners->npartner[j] = n;
     for (int k = 0; k < n; k++) {
       fix_partners->partner[j][k] = tag[partners[first + k]];
@@ -333,7 +341,8 @@ void PairCSPH::refresh_partner_indices()
   const tagint *tag = atom->tag;
   memory->grow(partner_offset, nlocal + 1, "pair:partner_offset");
   partner_offset[0] = 0;
-  for (int j = 0; j < nlocal; j++) partner_offset[j + 1] = partner_offset[j] + fix_partners->npartner[j];
+  for (int j = 0; j < nlocal; j++)
+    partner_offset[j + 1] = partner_offset[j] + fix_partners->npartner[j];
   if (partner_offset[nlocal] > maxindex) {
     maxindex = partner_offset[nlocal];
     memory->grow(partner_index, maxindex, "pair:partner_index");
@@ -341,14 +350,17 @@ void PairCSPH::refresh_partner_indices()
   for (int j = 0; j < nlocal; j++) {
     const int n = fix_partners->npartner[j];
     if (n == 0)
-      error->one(FLERR, "{}: atom {} has no reference partners: atoms created after the first "
-                 "run are not part of the reference configuration", command(), tag[j]);
+      error->one(FLERR,
+                 "{}: atom {} has no reference partners: atoms created after the first "
+                 "run are not part of the reference configuration",
+                 command(), tag[j]);
     int *index = partner_index + partner_offset[j];
     for (int k = 0; k < n; k++) {
       const tagint id = fix_partners->partner[j][k];
       const int m = atom->map(id);
       if (m < 0)
-        error->one(FLERR, "{}: partner {} of atom {} is outside the ghost region at step {} (ghost "
+        error->one(FLERR,
+                   "{}: partner {} of atom {} is outside the ghost region at step {} (ghost "
                    "cutoff {}): the body deformed beyond it; raise it with comm_modify cutoff",
                    command(), id, tag[j], update->ntimestep, comm->get_comm_cutoff());
       index[k] = domain->closest_image(j, m);

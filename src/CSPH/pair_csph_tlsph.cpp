@@ -66,8 +66,10 @@ void PairCSPHTLSPH::compute(int eflag, int vflag)
     }
     const double J = F.determinant();
     if (!(J > 0.0))
-      error->one(FLERR, "{}: atom {} is inverted or undefined (J = {}) at step {}: reduce the "
-                 "time step or the loading", command(), atom->tag[j], J, update->ntimestep);
+      error->one(FLERR,
+                 "{}: atom {} is inverted or undefined (J = {}) at step {}: reduce the "
+                 "time step or the loading",
+                 command(), atom->tag[j], J, update->ntimestep);
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> stored_F(defgrad[j]);
     stored_F = F;
     set_rho(j, J);

@@ -11,118 +11,125 @@ using namespace CSPHTest;
 namespace {
 
 class CSPHErrors : public LammpsFixture {
- protected:
-  void body(int n = 4) { make_block(n, n, n, 0.1); }
-  void expect_error(const std::string &line, const std::string &text)
-  {
-    const std::string message = error_of(line);
-    EXPECT_NE(message.find(text), std::string::npos)
-        << "command: " << line << "\nexpected: " << text << "\ngot: " << message;
-  }
+protected:
+    void body(int n = 4) { make_block(n, n, n, 0.1); }
+    void expect_error(const std::string &line, const std::string &text)
+    {
+        const std::string message = error_of(line);
+        EXPECT_NE(message.find(text), std::string::npos)
+            << "command: " << line << "\nexpected: " << text << "\ngot: " << message;
+    }
 };
 
 const char *const GOOD_COEFF = "pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0";
 
-}    // namespace
+} // namespace
 
 TEST_F(CSPHErrors, PairStyleArguments)
 {
-  body();
-  expect_error("pair_style csph/tlsph kernel gauss", "unknown kernel gauss; expected cubic or wendland");
-  expect_error("pair_style csph/tlsph active w", "invalid active directions w");
-  expect_error("pair_style csph/tlsph active xx", "invalid active directions xx");
-  expect_error("pair_style csph/tlsph bogus 1", "unknown keyword bogus");
-  expect_error("pair_style csph/tlsph kernel", "missing value after kernel");
+    body();
+    expect_error("pair_style csph/tlsph kernel gauss",
+                 "unknown kernel gauss; expected cubic or wendland");
+    expect_error("pair_style csph/tlsph active w", "invalid active directions w");
+    expect_error("pair_style csph/tlsph active xx", "invalid active directions xx");
+    expect_error("pair_style csph/tlsph bogus 1", "unknown keyword bogus");
+    expect_error("pair_style csph/tlsph kernel", "missing value after kernel");
 }
 
 TEST_F(CSPHErrors, PairCoeffArguments)
 {
-  body();
-  command("pair_style csph/tlsph");
-  expect_error("pair_coeff * * neohookean mu -1 kappa 1 support 2", "mu must be positive");
-  expect_error("pair_coeff * * neohookean mu abc kappa 1 support 2", "mu must be a number, got 'abc'");
-  expect_error("pair_coeff * * neohookean mu 1e400 kappa 1 support 2", "mu must be positive and finite");
-  expect_error("pair_coeff * * neohookean mu nan kappa 1 support 2", "mu must be a number");
-  expect_error("pair_coeff * * neohookean mu 1 support 2", "needs 'kappa <value>'");
-  expect_error("pair_coeff * * rubber mu 1 kappa 1 support 2", "unknown material model 'rubber'");
-  expect_error("pair_coeff * * neohookean mu 1 kappa 1", "missing 'support <radius>'");
-  expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 0", "support must be positive");
-  expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 2 extra 3", "unknown keyword extra");
-  expect_error("pair_coeff * * linear/volumetric kappa", "missing value of kappa");
-  expect_error("pair_coeff 1 2 linear/volumetric kappa 1 support 2", "Numeric index 2 is out of bounds");
-  expect_error("pair_coeff * *", "Illegal pair_coeff command: missing argument(s)");
+    body();
+    command("pair_style csph/tlsph");
+    expect_error("pair_coeff * * neohookean mu -1 kappa 1 support 2", "mu must be positive");
+    expect_error("pair_coeff * * neohookean mu abc kappa 1 support 2",
+                 "mu must be a number, got 'abc'");
+    expect_error("pair_coeff * * neohookean mu 1e400 kappa 1 support 2",
+                 "mu must be positive and finite");
+    expect_error("pair_coeff * * neohookean mu nan kappa 1 support 2", "mu must be a number");
+    expect_error("pair_coeff * * neohookean mu 1 support 2", "needs 'kappa <value>'");
+    expect_error("pair_coeff * * rubber mu 1 kappa 1 support 2", "unknown material model 'rubber'");
+    expect_error("pair_coeff * * neohookean mu 1 kappa 1", "missing 'support <radius>'");
+    expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 0", "support must be positive");
+    expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 2 extra 3",
+                 "unknown keyword extra");
+    expect_error("pair_coeff * * linear/volumetric kappa", "missing value of kappa");
+    expect_error("pair_coeff 1 2 linear/volumetric kappa 1 support 2",
+                 "Numeric index 2 is out of bounds");
+    expect_error("pair_coeff * *", "Illegal pair_coeff command: missing argument(s)");
 }
 
 TEST_F(CSPHErrors, MaterialFiles)
 {
-  body();
-  command("pair_style csph/tlsph");
-  expect_error("pair_coeff * * file no_such_file.csph rubber support 2",
-               "cannot open material file no_such_file.csph");
-  expect_error("pair_coeff * * file materials.csph no_such_entry support 2",
-               "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber)");
-  const std::string file = ::testing::TempDir() + "csph_bad.csph";
-  FILE *fp = fopen(file.c_str(), "w");
-  fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 kappa -3\n", fp);
-  fclose(fp);
-  expect_error("pair_coeff * * file " + file + " good support 2",
-               "kappa must be positive and finite, got -3 in material file " + file + " line 4");
-  fp = fopen(file.c_str(), "w");
-  fputs("a linear/volumetric kappa 1e6\na linear/volumetric kappa 2e6\n", fp);
-  fclose(fp);
-  expect_error("pair_coeff * * file " + file + " a support 2", "duplicate entry 'a'");
-  fp = fopen(file.c_str(), "w");
-  fputs("a linear/volumetric kappa 1e6 mu 3\n", fp);
-  fclose(fp);
-  expect_error("pair_coeff * * file " + file + " a support 2", "unexpected word 'mu'");
+    body();
+    command("pair_style csph/tlsph");
+    expect_error("pair_coeff * * file no_such_file.csph rubber support 2",
+                 "cannot open material file no_such_file.csph");
+    expect_error("pair_coeff * * file materials.csph no_such_entry support 2",
+                 "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber)");
+    const std::string file = ::testing::TempDir() + "csph_bad.csph";
+    FILE *fp               = fopen(file.c_str(), "w");
+    fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 kappa -3\n", fp);
+    fclose(fp);
+    expect_error("pair_coeff * * file " + file + " good support 2",
+                 "kappa must be positive and finite, got -3 in material file " + file + " line 4");
+    fp = fopen(file.c_str(), "w");
+    fputs("a linear/volumetric kappa 1e6\na linear/volumetric kappa 2e6\n", fp);
+    fclose(fp);
+    expect_error("pair_coeff * * file " + file + " a support 2", "duplicate entry 'a'");
+    fp = fopen(file.c_str(), "w");
+    fputs("a linear/volumetric kappa 1e6 mu 3\n", fp);
+    fclose(fp);
+    expect_error("pair_coeff * * file " + file + " a support 2", "unexpected word 'mu'");
 }
 
 TEST_F(CSPHErrors, SetupRequirements)
 {
-  body();
-  commands({"newton off on", "pair_style csph/tlsph", GOOD_COEFF});
-  expect_error("run 0", "requires newton pair on");
-  command("clear");
-  commands({"units si", "atom_style atomic", "region box block 0 4 0 4 0 4", "create_box 1 box",
-            "pair_style csph/tlsph", GOOD_COEFF});
-  expect_error("run 0", "requires atom style csph");
+    body();
+    commands({"newton off on", "pair_style csph/tlsph", GOOD_COEFF});
+    expect_error("run 0", "requires newton pair on");
+    command("clear");
+    commands({"units si", "atom_style atomic", "region box block 0 4 0 4 0 4", "create_box 1 box",
+              "pair_style csph/tlsph", GOOD_COEFF});
+    expect_error("run 0", "requires atom style csph");
 }
 
 TEST_F(CSPHErrors, DegenerateNeighbourhoods)
 {
-  body();
-  commands({"pair_style csph/tlsph", "pair_coeff * * linear/volumetric kappa 1e6 support 0.5"});
-  expect_error("run 0", "has no partners within its support radius 0.5");
-  command("clear");
-  make_block(4, 4, 1, 0.0);    // a single layer in a 3-D problem: partners are coplanar
-  commands({"pair_style csph/tlsph", GOOD_COEFF});
-  expect_error("run 0", "gradient correction matrix of atom 1 is singular");
+    body();
+    commands({"pair_style csph/tlsph", "pair_coeff * * linear/volumetric kappa 1e6 support 0.5"});
+    expect_error("run 0", "has no partners within its support radius 0.5");
+    command("clear");
+    make_block(4, 4, 1, 0.0); // a single layer in a 3-D problem: partners are coplanar
+    commands({"pair_style csph/tlsph", GOOD_COEFF});
+    expect_error("run 0", "gradient correction matrix of atom 1 is singular");
 }
 
 TEST_F(CSPHErrors, InvertedParticle)
 {
-  body();
-  commands({"pair_style csph/tlsph", GOOD_COEFF, "run 0 post no"});
-  set_positions([](const Vec3 &X) -> Vec3 { return Vec3(-X[0], X[1], X[2]); });
-  expect_error("run 0", "is inverted or undefined (J = ");
+    body();
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "run 0 post no"});
+    set_positions([](const Vec3 &X) -> Vec3 {
+        return Vec3(-X[0], X[1], X[2]);
+    });
+    expect_error("run 0", "is inverted or undefined (J = ");
 }
 
 TEST_F(CSPHErrors, FixAndComputeArguments)
 {
-  body();
-  commands({"pair_style csph/tlsph", GOOD_COEFF});
-  expect_error("fix dt all csph/dt -1", "Courant factor must be positive and finite, got -1");
-  expect_error("fix dt all csph/dt 0.3 every -2", "every must be >= 0");
-  expect_error("fix dt all csph/dt 0.3 often 2", "unknown keyword often");
-  expect_error("fix move all csph/integrate extra", "unexpected argument extra");
-  expect_error("compute c all csph/atom J strain", "unknown keyword strain");
+    body();
+    commands({"pair_style csph/tlsph", GOOD_COEFF});
+    expect_error("fix dt all csph/dt -1", "Courant factor must be positive and finite, got -1");
+    expect_error("fix dt all csph/dt 0.3 every -2", "every must be >= 0");
+    expect_error("fix dt all csph/dt 0.3 often 2", "unknown keyword often");
+    expect_error("fix move all csph/integrate extra", "unexpected argument extra");
+    expect_error("compute c all csph/atom J strain", "unknown keyword strain");
 }
 
 int main(int argc, char **argv)
 {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int failures = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return failures;
+    MPI_Init(&argc, &argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    const int failures = RUN_ALL_TESTS();
+    MPI_Finalize();
+    return failures;
 }

@@ -16,276 +16,295 @@ namespace {
 const char *const NEOHOOKEAN = "pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0";
 
 struct AffineCase {
-  const char *name;
-  int dimension;         // LAMMPS dimension
-  int active;            // active directions: 1 = x, 2 = xy, 3 = xyz
-  const char *style;     // pair_style arguments
+    const char *name;
+    int dimension;     // LAMMPS dimension
+    int active;        // active directions: 1 = x, 2 = xy, 3 = xyz
+    const char *style; // pair_style arguments
 };
 
 class AffineMotion : public LammpsFixture, public ::testing::WithParamInterface<AffineCase> {};
 
-}    // namespace
+} // namespace
 
 // x = A X + c maps every particle, interior, face, edge and corner, to F = A exactly
 TEST_P(AffineMotion, GivesExactDeformationGradient)
 {
-  const AffineCase &param = GetParam();
-  const int n = 6;
-  make_block(n, param.active >= 2 ? n : 1, param.active >= 3 ? n : 1, 0.2, param.dimension);
-  commands({std::string("pair_style csph/tlsph ") + param.style, NEOHOOKEAN});
-  run0();
-  const Mat3 A = random_deformation(0.3, param.active);
-  const Vec3 c(0.3, -0.2, param.active >= 3 ? 0.1 : 0.0);
-  set_positions([&](const Vec3 &X) -> Vec3 { return A * X + c; });
-  run0();
-  double **state = peratom("F");
-  double worst = 0.0;
-  for (int i = 0; i < nlocal(); i++)
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) worst = std::max(worst, std::abs(state[i][3 * a + b] - A(a, b)));
-  EXPECT_LT(worst, 1.0e-12) << "largest |F - A| over " << nlocal() << " particles";
+    const AffineCase &param = GetParam();
+    const int n             = 6;
+    make_block(n, param.active >= 2 ? n : 1, param.active >= 3 ? n : 1, 0.2, param.dimension);
+    commands({std::string("pair_style csph/tlsph ") + param.style, NEOHOOKEAN});
+    run0();
+    const Mat3 A = random_deformation(0.3, param.active);
+    const Vec3 c(0.3, -0.2, param.active >= 3 ? 0.1 : 0.0);
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X + c;
+    });
+    run0();
+    double **state = peratom("F");
+    double worst   = 0.0;
+    for (int i = 0; i < nlocal(); i++)
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                worst = std::max(worst, std::abs(state[i][3 * a + b] - A(a, b)));
+    EXPECT_LT(worst, 1.0e-12) << "largest |F - A| over " << nlocal() << " particles";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    CSPH, AffineMotion,
-    ::testing::Values(AffineCase{"cubic3d", 3, 3, ""},
-                      AffineCase{"wendland3d", 3, 3, "kernel wendland"},
-                      AffineCase{"cubic2d", 2, 2, ""}, AffineCase{"line1d", 3, 1, "active x"}),
-    [](const auto &info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(CSPH, AffineMotion,
+                         ::testing::Values(AffineCase{"cubic3d", 3, 3, ""},
+                                           AffineCase{"wendland3d", 3, 3, "kernel wendland"},
+                                           AffineCase{"cubic2d", 2, 2, ""},
+                                           AffineCase{"line1d", 3, 1, "active x"}),
+                         [](const auto &info) {
+                             return std::string(info.param.name);
+                         });
 
 class TLSPH : public LammpsFixture {
- protected:
-  void perturbed_body(int n = 5, double perturb = 0.2, const char *coeff = NEOHOOKEAN)
-  {
-    make_block(n, n, n, perturb);
-    commands({"pair_style csph/tlsph", coeff});
-    run0();
-  }
-  void random_state(double amplitude)
-  {
-    auto *atom = lmp->atom;
-    const Mat3 A = random_deformation(0.1);
-    for (int i = 0; i < atom->nlocal; i++) {
-      const Vec3 x = A * reference(i);
-      for (int d = 0; d < 3; d++) atom->x[i][d] = x[d] + uniform(-amplitude, amplitude);
+protected:
+    void perturbed_body(int n = 5, double perturb = 0.2, const char *coeff = NEOHOOKEAN)
+    {
+        make_block(n, n, n, perturb);
+        commands({"pair_style csph/tlsph", coeff});
+        run0();
     }
-  }
-  double max_force() const
-  {
-    double largest = 0.0;
-    for (int i = 0; i < nlocal(); i++) largest = std::max(largest, force(i).norm());
-    return largest;
-  }
+    void random_state(double amplitude)
+    {
+        auto *atom   = lmp->atom;
+        const Mat3 A = random_deformation(0.1);
+        for (int i = 0; i < atom->nlocal; i++) {
+            const Vec3 x = A * reference(i);
+            for (int d = 0; d < 3; d++)
+                atom->x[i][d] = x[d] + uniform(-amplitude, amplitude);
+        }
+    }
+    double max_force() const
+    {
+        double largest = 0.0;
+        for (int i = 0; i < nlocal(); i++)
+            largest = std::max(largest, force(i).norm());
+        return largest;
+    }
 };
 
 // a uniform stress is in equilibrium: particles whose partners all have complete
 // neighbourhoods feel no force, the surface carries the traction
 TEST_F(TLSPH, UniformStressLeavesInteriorUnloaded)
 {
-  const int n = 8;
-  make_block(n, n, n, 0.0);
-  commands({"pair_style csph/tlsph", NEOHOOKEAN});
-  run0();
-  const Mat3 A = random_deformation(0.1);
-  set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-  run0();
-  double interior = 0.0;
-  int ninterior = 0;
-  for (int i = 0; i < nlocal(); i++) {
-    const Vec3 X = reference(i);
-    if (X.minCoeff() > 1.5 && X.maxCoeff() < n - 2.5) {
-      interior = std::max(interior, force(i).norm());
-      ninterior++;
+    const int n = 8;
+    make_block(n, n, n, 0.0);
+    commands({"pair_style csph/tlsph", NEOHOOKEAN});
+    run0();
+    const Mat3 A = random_deformation(0.1);
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X;
+    });
+    run0();
+    double interior = 0.0;
+    int ninterior   = 0;
+    for (int i = 0; i < nlocal(); i++) {
+        const Vec3 X = reference(i);
+        if (X.minCoeff() > 1.5 && X.maxCoeff() < n - 2.5) {
+            interior = std::max(interior, force(i).norm());
+            ninterior++;
+        }
     }
-  }
-  EXPECT_EQ(ninterior, 64);
-  ASSERT_GT(max_force(), 1.0e3);
-  EXPECT_LT(interior, 1.0e-10 * max_force());
+    EXPECT_EQ(ninterior, 64);
+    ASSERT_GT(max_force(), 1.0e3);
+    EXPECT_LT(interior, 1.0e-10 * max_force());
 }
 
 // pair forces are antisymmetric and P F^T is symmetric: no net force, no net torque
 TEST_F(TLSPH, ConservesLinearAndAngularMomentum)
 {
-  perturbed_body(6);
-  random_state(0.05);
-  run0();
-  Vec3 total = Vec3::Zero(), torque = Vec3::Zero();
-  double scale = 0.0;
-  for (int i = 0; i < nlocal(); i++) {
-    total += force(i);
-    torque += position(i).cross(force(i));
-    scale += force(i).norm() * (1.0 + position(i).norm());
-  }
-  ASSERT_GT(scale, 1.0e3);
-  EXPECT_LT(total.norm(), 1.0e-13 * scale);
-  EXPECT_LT(torque.norm(), 1.0e-13 * scale);
+    perturbed_body(6);
+    random_state(0.05);
+    run0();
+    Vec3 total = Vec3::Zero(), torque = Vec3::Zero();
+    double scale = 0.0;
+    for (int i = 0; i < nlocal(); i++) {
+        total += force(i);
+        torque += position(i).cross(force(i));
+        scale += force(i).norm() * (1.0 + position(i).norm());
+    }
+    ASSERT_GT(scale, 1.0e3);
+    EXPECT_LT(total.norm(), 1.0e-13 * scale);
+    EXPECT_LT(torque.norm(), 1.0e-13 * scale);
 }
 
 // internal forces are minus the gradient of the discrete strain energy sum_j V0_j psi(F_j)
 TEST_F(TLSPH, ForcesAreMinusEnergyGradient)
 {
-  for (const char *coeff :
-       {NEOHOOKEAN, "pair_coeff * * linear/volumetric kappa 1.0e6 support 2.0"}) {
-    command("clear");
-    perturbed_body(5, 0.2, coeff);
-    random_state(0.05);
-    run0();
-    std::vector<Vec3> forces(nlocal());
-    for (int i = 0; i < nlocal(); i++) forces[i] = force(i);
-    const double h = 1.0e-6;
-    for (int trial = 0; trial < 12; trial++) {
-      const int i = std::uniform_int_distribution<>(0, nlocal() - 1)(rng);
-      const int d = trial % 3;
-      double *xi = lmp->atom->x[i];
-      const double saved = xi[d];
-      xi[d] = saved + h;
-      run0();
-      const double up = energy();
-      xi = lmp->atom->x[i];
-      xi[d] = saved - h;
-      run0();
-      const double down = energy();
-      lmp->atom->x[i][d] = saved;
-      const double gradient = (up - down) / (2.0 * h);
-      EXPECT_NEAR(-gradient, forces[i][d], 1.0e-6 * (1.0 + std::abs(forces[i][d])))
-          << coeff << ", atom " << i << " direction " << d;
+    for (const char *coeff :
+         {NEOHOOKEAN, "pair_coeff * * linear/volumetric kappa 1.0e6 support 2.0"}) {
+        command("clear");
+        perturbed_body(5, 0.2, coeff);
+        random_state(0.05);
+        run0();
+        std::vector<Vec3> forces(nlocal());
+        for (int i = 0; i < nlocal(); i++)
+            forces[i] = force(i);
+        const double h = 1.0e-6;
+        for (int trial = 0; trial < 12; trial++) {
+            const int i        = std::uniform_int_distribution<>(0, nlocal() - 1)(rng);
+            const int d        = trial % 3;
+            double *xi         = lmp->atom->x[i];
+            const double saved = xi[d];
+            xi[d]              = saved + h;
+            run0();
+            const double up = energy();
+            xi              = lmp->atom->x[i];
+            xi[d]           = saved - h;
+            run0();
+            const double down     = energy();
+            lmp->atom->x[i][d]    = saved;
+            const double gradient = (up - down) / (2.0 * h);
+            EXPECT_NEAR(-gradient, forces[i][d], 1.0e-6 * (1.0 + std::abs(forces[i][d])))
+                << coeff << ", atom " << i << " direction " << d;
+        }
     }
-  }
 }
 
 // a rigid rotation and translation of the reference gives no strain, no stress, no force
 TEST_F(TLSPH, RigidRotationIsStressFree)
 {
-  perturbed_body(6);
-  const Mat3 R = rotation(0.5, 0.35);
-  set_positions([&](const Vec3 &X) -> Vec3 { return R * X + Vec3(1.0, 0.5, 0.5); });
-  run0();
-  double **state = peratom("stress energy");
-  double stress = 0.0, strain_energy = 0.0;
-  for (int i = 0; i < nlocal(); i++) {
-    for (int c = 0; c < 6; c++) stress = std::max(stress, std::abs(state[i][c]));
-    strain_energy += state[i][6];
-  }
-  EXPECT_LT(stress, 1.0e-9 * 1.0e5);
-  EXPECT_LT(std::abs(strain_energy), 1.0e-12 * 1.0e5 * nlocal());
-  EXPECT_LT(max_force(), 1.0e-9 * 1.0e5);
+    perturbed_body(6);
+    const Mat3 R = rotation(0.5, 0.35);
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return R * X + Vec3(1.0, 0.5, 0.5);
+    });
+    run0();
+    double **state = peratom("stress energy");
+    double stress = 0.0, strain_energy = 0.0;
+    for (int i = 0; i < nlocal(); i++) {
+        for (int c = 0; c < 6; c++)
+            stress = std::max(stress, std::abs(state[i][c]));
+        strain_energy += state[i][6];
+    }
+    EXPECT_LT(stress, 1.0e-9 * 1.0e5);
+    EXPECT_LT(std::abs(strain_energy), 1.0e-12 * 1.0e5 * nlocal());
+    EXPECT_LT(max_force(), 1.0e-9 * 1.0e5);
 }
 
 // partners are fixed in the reference configuration: a stretch far beyond the support does
 // not change them, and a restart or a data file carries them on
 TEST_F(TLSPH, ReferenceSurvivesLargeStretchRestartAndDataFile)
 {
-  perturbed_body(5, 0.1);
-  command("comm_modify cutoff 8.0");
-  Mat3 A = Mat3::Identity();
-  A(0, 0) = 1.8;
-  A(1, 2) = 0.4;
-  set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-  run0();
-  const auto check = [&](const char *stage) {
-    double **state = peratom("F");
-    double worst = 0.0;
-    for (int i = 0; i < nlocal(); i++)
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++)
-          worst = std::max(worst, std::abs(state[i][3 * a + b] - A(a, b)));
-    EXPECT_LT(worst, 1.0e-12) << stage;
-  };
-  check("after stretch");
-  const std::string base = ::testing::TempDir() + "csph_stretch";
-  command("write_restart " + base + ".restart");
-  command("write_data " + base + ".data");
-  command("clear");
-  command("read_restart " + base + ".restart");
-  run0();
-  check("after read_restart");
-  command("clear");
-  commands({"units si", "atom_style csph", "boundary f f f", "read_data " + base + ".data",
-            "pair_style csph/tlsph", NEOHOOKEAN, "comm_modify cutoff 8.0"});
-  run0();
-  check("after read_data");
+    perturbed_body(5, 0.1);
+    command("comm_modify cutoff 8.0");
+    Mat3 A  = Mat3::Identity();
+    A(0, 0) = 1.8;
+    A(1, 2) = 0.4;
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X;
+    });
+    run0();
+    const auto check = [&](const char *stage) {
+        double **state = peratom("F");
+        double worst   = 0.0;
+        for (int i = 0; i < nlocal(); i++)
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++)
+                    worst = std::max(worst, std::abs(state[i][3 * a + b] - A(a, b)));
+        EXPECT_LT(worst, 1.0e-12) << stage;
+    };
+    check("after stretch");
+    const std::string base = ::testing::TempDir() + "csph_stretch";
+    command("write_restart " + base + ".restart");
+    command("write_data " + base + ".data");
+    command("clear");
+    command("read_restart " + base + ".restart");
+    run0();
+    check("after read_restart");
+    command("clear");
+    commands({"units si", "atom_style csph", "boundary f f f", "read_data " + base + ".data",
+              "pair_style csph/tlsph", NEOHOOKEAN, "comm_modify cutoff 8.0"});
+    run0();
+    check("after read_data");
 }
 
 // the atom style round-trips volume, reference density and reference position
 TEST_F(TLSPH, DataFileKeepsReferenceState)
 {
-  perturbed_body(3, 0.2);
-  command("set atom 5 volume 0.7");
-  const std::string file = ::testing::TempDir() + "csph_state.data";
-  std::vector<double> mass(nlocal()), volume(nlocal());
-  std::vector<Vec3> ref(nlocal());
-  for (int i = 0; i < nlocal(); i++) {
-    mass[i] = lmp->atom->rmass[i];
-    volume[i] = lmp->atom->vfrac[i];
-    ref[i] = reference(i);
-  }
-  command("write_data " + file);
-  command("clear");
-  commands({"units si", "atom_style csph", "boundary f f f", "read_data " + file});
-  for (int i = 0; i < nlocal(); i++) {
-    const int m = lmp->atom->map(lmp->atom->tag[i]);
-    const int orig = lmp->atom->tag[m] - 1;
-    EXPECT_DOUBLE_EQ(lmp->atom->rmass[m], mass[orig]);
-    EXPECT_DOUBLE_EQ(lmp->atom->vfrac[m], volume[orig]);
-    EXPECT_LT((reference(m) - ref[orig]).norm(), 1.0e-15);
-  }
+    perturbed_body(3, 0.2);
+    command("set atom 5 volume 0.7");
+    const std::string file = ::testing::TempDir() + "csph_state.data";
+    std::vector<double> mass(nlocal()), volume(nlocal());
+    std::vector<Vec3> ref(nlocal());
+    for (int i = 0; i < nlocal(); i++) {
+        mass[i]   = lmp->atom->rmass[i];
+        volume[i] = lmp->atom->vfrac[i];
+        ref[i]    = reference(i);
+    }
+    command("write_data " + file);
+    command("clear");
+    commands({"units si", "atom_style csph", "boundary f f f", "read_data " + file});
+    for (int i = 0; i < nlocal(); i++) {
+        const int m    = lmp->atom->map(lmp->atom->tag[i]);
+        const int orig = lmp->atom->tag[m] - 1;
+        EXPECT_DOUBLE_EQ(lmp->atom->rmass[m], mass[orig]);
+        EXPECT_DOUBLE_EQ(lmp->atom->vfrac[m], volume[orig]);
+        EXPECT_LT((reference(m) - ref[orig]).norm(), 1.0e-15);
+    }
 }
 
 // a Dirichlet particle held by fix setforce + zero velocity moves exactly like one left out
 // of the integrated group; held (inactive) directions of a 1-D body stay at rest
 TEST_F(TLSPH, DirichletParticlesAndHeldDirections)
 {
-  std::vector<Vec3> final_positions[2];
-  for (int variant = 0; variant < 2; variant++) {
-    command("clear");
-    make_block(12, 1, 1, 0.0);
-    commands({"pair_style csph/tlsph active x",
-              "pair_coeff * * linear/volumetric kappa 1.0e6 support 2.0", "group left id 1",
-              "group rest subtract all left", "region right block 8.5 INF INF INF INF INF",
-              "group right region right", "velocity right set 1.0 0.3 -0.2", "timestep 1.0e-3"});
-    if (variant == 0) {
-      command("fix move rest csph/integrate");
-    } else {
-      commands({"fix move all csph/integrate", "fix hold left setforce 0.0 0.0 0.0",
-                "velocity left set 0.0 0.0 0.0"});
+    std::vector<Vec3> final_positions[2];
+    for (int variant = 0; variant < 2; variant++) {
+        command("clear");
+        make_block(12, 1, 1, 0.0);
+        commands({"pair_style csph/tlsph active x",
+                  "pair_coeff * * linear/volumetric kappa 1.0e6 support 2.0", "group left id 1",
+                  "group rest subtract all left", "region right block 8.5 INF INF INF INF INF",
+                  "group right region right", "velocity right set 1.0 0.3 -0.2",
+                  "timestep 1.0e-3"});
+        if (variant == 0) {
+            command("fix move rest csph/integrate");
+        } else {
+            commands({"fix move all csph/integrate", "fix hold left setforce 0.0 0.0 0.0",
+                      "velocity left set 0.0 0.0 0.0"});
+        }
+        command("run 300 post no");
+        for (int i = 0; i < nlocal(); i++)
+            final_positions[variant].push_back(position(i));
+        for (int i = 0; i < nlocal(); i++) {
+            EXPECT_EQ(position(i)[1], reference(i)[1]);
+            EXPECT_EQ(position(i)[2], reference(i)[2]);
+        }
+        const int left = lmp->atom->map(1);
+        EXPECT_EQ(position(left)[0], reference(left)[0]);
     }
-    command("run 300 post no");
-    for (int i = 0; i < nlocal(); i++) final_positions[variant].push_back(position(i));
+    double largest = 0.0, moved = 0.0;
     for (int i = 0; i < nlocal(); i++) {
-      EXPECT_EQ(position(i)[1], reference(i)[1]);
-      EXPECT_EQ(position(i)[2], reference(i)[2]);
+        largest = std::max(largest, (final_positions[0][i] - final_positions[1][i]).norm());
+        moved   = std::max(moved, (final_positions[0][i] - reference(i)).norm());
     }
-    const int left = lmp->atom->map(1);
-    EXPECT_EQ(position(left)[0], reference(left)[0]);
-  }
-  double largest = 0.0, moved = 0.0;
-  for (int i = 0; i < nlocal(); i++) {
-    largest = std::max(largest, (final_positions[0][i] - final_positions[1][i]).norm());
-    moved = std::max(moved, (final_positions[0][i] - reference(i)).norm());
-  }
-  EXPECT_GT(moved, 0.05);
-  EXPECT_EQ(largest, 0.0);
+    EXPECT_GT(moved, 0.05);
+    EXPECT_EQ(largest, 0.0);
 }
 
 // fix csph/dt: C times the shortest partner distance over the P-wave speed
 TEST_F(TLSPH, StableTimeStepFromWaveSpeed)
 {
-  make_block(4, 4, 4, 0.0);
-  commands({"pair_style csph/tlsph", NEOHOOKEAN, "fix dt all csph/dt 0.3", "run 0 post no"});
-  const double speed = std::sqrt((1.0e6 + 4.0 / 3.0 * 1.0e5) / 1000.0);
-  EXPECT_NEAR(lmp->update->dt, 0.3 * 1.0 / speed, 1.0e-12 / speed);
-  Mat3 A = Mat3::Identity();
-  A(2, 2) = 0.8;
-  set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-  command("run 0 post no");
-  EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
+    make_block(4, 4, 4, 0.0);
+    commands({"pair_style csph/tlsph", NEOHOOKEAN, "fix dt all csph/dt 0.3", "run 0 post no"});
+    const double speed = std::sqrt((1.0e6 + 4.0 / 3.0 * 1.0e5) / 1000.0);
+    EXPECT_NEAR(lmp->update->dt, 0.3 * 1.0 / speed, 1.0e-12 / speed);
+    Mat3 A  = Mat3::Identity();
+    A(2, 2) = 0.8;
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X;
+    });
+    command("run 0 post no");
+    EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
 }
 
 int main(int argc, char **argv)
 {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  const int failures = RUN_ALL_TESTS();
-  MPI_Finalize();
-  return failures;
+    MPI_Init(&argc, &argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    const int failures = RUN_ALL_TESTS();
+    MPI_Finalize();
+    return failures;
 }
