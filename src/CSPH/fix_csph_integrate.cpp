@@ -48,6 +48,8 @@ int FixCSPHIntegrate::setmask()
 
 void FixCSPHIntegrate::init()
 {
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, Error::NOLASTLINE, "Fix csph/integrate does not support run_style respa");
   reset_dt();
   const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
   for (int d = 0; d < 3; d++) moving[d] = pair ? pair->active_dims()[d] : true;

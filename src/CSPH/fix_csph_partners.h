@@ -35,6 +35,7 @@ class FixCSPHPartners : public Fix {
 
   void reserve(int);
   void mark_built() { built = 1; }
+  void mark_stale() { built = 0; }
   bool is_built() const { return built != 0; }
   int capacity() const { return maxpartner; }
 

@@ -129,6 +129,8 @@ void PairCSPH::settings(int narg, char **arg)
   }
   active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
   kernel = CSPH::Kernel(type, active.count());
+  // weights built with other settings are stale: rebuild them at the next run
+  if (fix_partners) fix_partners->mark_stale();
 }
 
 /* ----------------------------------------------------------------------
@@ -179,6 +181,7 @@ void PairCSPH::coeff(int narg, char **arg)
                cmd, arg[0], arg[1]);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];
+  if (fix_partners) fix_partners->mark_stale();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -251,8 +254,15 @@ int PairCSPH::find_partners(int j, const CSPH::CellList &cells, std::vector<int>
     if (tag[k] == tag[j]) continue;
     double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
     domain->minimum_image(FLERR, delta);
-    if (active.project(Vec3(delta[0], delta[1], delta[2])).norm() < support)
-      inside.emplace_back(tag[k], k);
+    const Vec3 offset(delta[0], delta[1], delta[2]);
+    const Vec3 in_plane = active.project(offset);
+    if (in_plane.norm() >= support) continue;
+    if ((offset - in_plane).norm() > 1.0e-8 * support)
+      error->one(FLERR,
+                 "{}: atoms {} and {} are offset by {} in a held direction: with the "
+                 "active keyword the body must be a single line or layer of particles",
+                 command(), tag[j], tag[k], (offset - in_plane).norm());
+    inside.emplace_back(tag[k], k);
   }
   // ghost images of one atom share its ID: keep one
   std::sort(inside.begin(), inside.end());
@@ -360,8 +370,8 @@ void PairCSPH::refresh_partner_indices()
       const int m = atom->map(id);
       if (m < 0)
         error->one(FLERR,
-                   "{}: partner {} of atom {} is outside the ghost region at step {} (ghost "
-                   "cutoff {}): the body deformed beyond it; raise it with comm_modify cutoff",
+                   "{}: partner {} of atom {} is missing at step {}: it was deleted, or the "
+                   "body deformed beyond the ghost cutoff {}; raise it with comm_modify cutoff",
                    command(), id, tag[j], update->ntimestep, comm->get_comm_cutoff());
       index[k] = domain->closest_image(j, m);
     }

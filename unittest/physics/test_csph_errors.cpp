@@ -104,6 +104,21 @@ TEST_F(CSPHErrors, DegenerateNeighbourhoods)
     expect_error("run 0", "gradient correction matrix of atom 1 is singular");
 }
 
+TEST_F(CSPHErrors, ThickBodyWithHeldDirections)
+{
+    body();
+    commands({"pair_style csph/tlsph active x", GOOD_COEFF});
+    expect_error("run 0", "in a held direction: with the active keyword the body must be");
+}
+
+TEST_F(CSPHErrors, RespaIsRefused)
+{
+    body();
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "fix move all csph/integrate",
+              "run_style respa 2 1"});
+    expect_error("run 0", "Fix csph/integrate does not support run_style respa");
+}
+
 TEST_F(CSPHErrors, InvertedParticle)
 {
     body();

@@ -300,6 +300,21 @@ TEST_F(TLSPH, StableTimeStepFromWaveSpeed)
     EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
 }
 
+// new pair settings or coefficients after the first run rebuild partners and weights
+TEST_F(TLSPH, ChangedSettingsRebuildPartners)
+{
+    perturbed_body(5, 0.0);
+    double **state = peratom("partners");
+    const double before = state[0][0];
+    command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.5");
+    state = peratom("partners");
+    EXPECT_GT(state[0][0], before);
+    command("pair_style csph/tlsph kernel wendland");
+    command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0");
+    state = peratom("partners");
+    EXPECT_EQ(state[0][0], before);
+}
+
 int main(int argc, char **argv)
 {
     MPI_Init(&argc, &argv);
