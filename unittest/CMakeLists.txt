@@ -41,6 +41,13 @@ set(CSPH_PYTHON /usr/bin/python3)
 csph_add_test(CSPH:example:bar1d_convergence ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_bar1d.py $<TARGET_FILE:lmp>
               ${CMAKE_SOURCE_DIR}/examples/bar1d)
+csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.cylinder_continue)
+csph_add_test(CSPH:mpi:partner_beyond_ghost_cutoff ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_errors_mpi.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp>)
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)

@@ -29,16 +29,15 @@ def timing(name):
 
 
 def crossings(t, u, upward):
-    """times where u changes sign (linear interpolation)"""
-    sign = np.sign(u)
+    """times where u changes sign in the given sense (linear interpolation)"""
     found = []
     for i in range(1, len(u)):
-        if sign[i - 1] != sign[i] and ((sign[i] > 0) == upward) and sign[i] != 0:
+        if (u[i - 1] < 0.0 < u[i]) if upward else (u[i - 1] > 0.0 > u[i]):
             found.append(t[i - 1] - u[i - 1] * (t[i] - t[i - 1]) / (u[i] - u[i - 1]))
     return found
 
 
-rows = ["| particles | ranks | period (s) | max u_x (m) | at t (s) | max abs u_y (m) | "
+rows = ["| particles | ranks | period (s) | first max u_x (m) | at t (s) | max abs u_y (m) | "
         "energy drift max abs(E-E0)/E0 | final (E-E0)/E0 | wall us per particle-step |",
         "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 runs = {}
@@ -47,8 +46,11 @@ for name in ("cylinder_h0.081", "cylinder_h0.081_np2", "cylinder_h0.0405", "cyli
     runs[name] = data
     t, ux, uy, energy = data[:, 1], data[:, 2], data[:, 3], data[:, 8]
     down, up = crossings(t, ux, False), crossings(t, ux, True)
+    # the tip starts at zero moving in +x: it crosses downward near T/2 and upward near T
     period = up[0] if up else (2.0 * down[0] if down else float("nan"))
-    peak = int(np.argmax(ux))
+    # the first swing: up to the first return through the vertical
+    first_swing = t < down[0] if down else np.ones_like(t, dtype=bool)
+    peak = int(np.argmax(np.where(first_swing, ux, -np.inf)))
     e0 = energy[0]
     ranks, atoms, steps, per_step = timing(name)
     rows.append(f"| {atoms} | {ranks} | {period:.3f} | {ux[peak]:.4f} | {t[peak]:.3f} | "

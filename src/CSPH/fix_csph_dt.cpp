@@ -17,9 +17,7 @@
 
 #include "fix_csph_dt.h"
 
-#include "atom.h"
 #include "error.h"
-#include "fix_csph_partners.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
@@ -27,8 +25,6 @@
 #include "pair_csph.h"
 #include "update.h"
 
-#include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -91,35 +87,14 @@ void FixCSPHDt::end_of_step()
   apply(stable_dt());
 }
 
-/* ----------------------------------------------------------------------
-   C min_j (shortest current partner distance / wave speed) over the group
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
 double FixCSPHDt::stable_dt() const
 {
-  double **x = atom->x;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  const auto *store = pair->partner_store();
-  double local_min = DBL_MAX;
-  for (int j = 0; j < atom->nlocal; j++) {
-    if (!(mask[j] & groupbit)) continue;
-    const double density = atom->rmass[j] / atom->vfrac[j];
-    const double speed = std::sqrt(force->ftm2v * pair->material(type[j]).wave_modulus() / density);
-    const int *index = pair->partner_indices(j);
-    double spacing_sq = DBL_MAX;
-    for (int k = 0; k < store->npartner[j]; k++) {
-      const double *xk = x[index[k]];
-      const double dx = xk[0] - x[j][0], dy = xk[1] - x[j][1], dz = xk[2] - x[j][2];
-      spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
-    }
-    local_min = std::min(local_min, std::sqrt(spacing_sq) / speed);
-  }
-  double global_min = DBL_MAX;
-  MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (global_min == DBL_MAX)
+  const double crossing = pair->wave_crossing_time(groupbit);
+  if (crossing <= 0.0)
     error->all(FLERR, "Fix csph/dt: group {} has no atoms", group->names[igroup]);
-  return courant * global_min;
+  return courant * crossing;
 }
 
 /* ----------------------------------------------------------------------

@@ -18,9 +18,11 @@
 #include "fix_csph_integrate.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "pair_csph.h"
 #include "update.h"
 
@@ -54,6 +56,25 @@ void FixCSPHIntegrate::init()
   const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
   for (int d = 0; d < 3; d++) moving[d] = pair ? pair->active_dims()[d] : true;
   if (domain->dimension == 2) moving[2] = false;
+}
+
+/* ----------------------------------------------------------------------
+   explicit CSPH is unstable above about 1.5 wave crossings of the
+   shortest partner distance per step (1-D bar); warn from one on
+------------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::setup(int /*vflag*/)
+{
+  // fix csph/dt sets the step itself, possibly after this setup
+  const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
+  if (!pair || !modify->get_fix_by_style("^csph/dt").empty()) return;
+  const double crossing = pair->wave_crossing_time(groupbit);
+  if (crossing > 0.0 && update->dt > crossing && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix csph/integrate: time step {:.4g} exceeds the wave crossing time "
+                   "{:.4g} of the shortest partner distance (Courant factor {:.3g}); explicit "
+                   "CSPH is stable only up to about 1.5: reduce it or use fix csph/dt",
+                   update->dt, crossing, update->dt / crossing);
 }
 
 /* ---------------------------------------------------------------------- */

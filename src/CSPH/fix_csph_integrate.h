@@ -31,6 +31,7 @@ class FixCSPHIntegrate : public Fix {
   FixCSPHIntegrate(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
   void reset_dt() override;

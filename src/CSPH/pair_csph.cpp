@@ -32,6 +32,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -376,6 +378,32 @@ void PairCSPH::refresh_partner_indices()
       index[k] = domain->closest_image(j, m);
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairCSPH::wave_crossing_time(int groupbit) const
+{
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  double local_min = DBL_MAX;
+  for (int j = 0; j < atom->nlocal; j++) {
+    if (!(mask[j] & groupbit)) continue;
+    const double density = atom->rmass[j] / atom->vfrac[j];
+    const double speed = std::sqrt(force->ftm2v * materials[type[j]].wave_modulus() / density);
+    const int *index = partner_indices(j);
+    double spacing_sq = DBL_MAX;
+    for (int k = 0; k < fix_partners->npartner[j]; k++) {
+      const double *xk = x[index[k]];
+      const double dx = xk[0] - x[j][0], dy = xk[1] - x[j][1], dz = xk[2] - x[j][2];
+      spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
+    }
+    local_min = std::min(local_min, std::sqrt(spacing_sq) / speed);
+  }
+  double global_min = DBL_MAX;
+  MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);
+  return global_min == DBL_MAX ? 0.0 : global_min;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -50,6 +50,10 @@ class PairCSPH : public Pair {
   class FixCSPHPartners *partner_store() const { return fix_partners; }
   // local indices (closest image) of the partners of owned atom i, valid until reneighboring
   const int *partner_indices(int i) const { return partner_index + partner_offset[i]; }
+  // min over the group of (shortest current partner distance / small-strain wave speed);
+  // 0 if the group is empty. Needs partner indices, i.e. a force evaluation since the last
+  // reneighboring.
+  double wave_crossing_time(int groupbit) const;
   // deformation gradient of owned atom i at the last force evaluation, row-major
   const double *deformation_gradient(int i) const { return defgrad[i]; }
 
