@@ -45,6 +45,10 @@ csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.cylinder_continue)
+csph_add_test(CSPH:mpi:kill_and_resume ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_kill_restart.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.cylinder_continue)
 csph_add_test(CSPH:mpi:partner_beyond_ghost_cutoff ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_errors_mpi.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp>)

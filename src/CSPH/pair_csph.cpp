@@ -41,6 +41,8 @@ using CSPH::Vec3;
 
 // below this reciprocal condition number a correction matrix is treated as singular
 static constexpr double RCOND_MIN = 1.0e-8;
+// below this one it is reported as ill-conditioned
+static constexpr double RCOND_WARN = 1.0e-4;
 static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
 
 /* ---------------------------------------------------------------------- */
@@ -208,16 +210,22 @@ void PairCSPH::init_style()
           modify->add_fix(fmt::format("{} all CSPH/PARTNERS", PARTNER_FIX_ID)));
   }
   // the minimum image of a reference offset must be unique
-  for (int d = 0; d < domain->dimension; d++) {
-    const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
-    double max_support = 0.0;
-    for (int t = 1; t <= atom->ntypes; t++) max_support = std::max(max_support, support_radius[t]);
-    if (periodic[d] && domain->prd[d] <= 2.0 * max_support)
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int d = 0; d < domain->dimension; d++)
+    if (periodic[d] && domain->prd[d] <= 2.0 * largest_support())
       error->all(FLERR,
                  "{}: periodic box length {} in {} must exceed twice the largest support "
                  "radius {}",
-                 command(), domain->prd[d], "xyz"[d], max_support);
-  }
+                 command(), domain->prd[d], "xyz"[d], largest_support());
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairCSPH::largest_support() const
+{
+  double largest = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) largest = std::max(largest, support_radius[t]);
+  return largest;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -293,15 +301,12 @@ void PairCSPH::build_partners()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const tagint *tag = atom->tag;
-  const double *vfrac = atom->vfrac;
 
-  double max_support = 0.0;
-  for (int t = 1; t <= atom->ntypes; t++) max_support = std::max(max_support, support_radius[t]);
   std::vector<std::array<double, 3>> reference(nall);
   for (int i = 0; i < nall; i++)
     for (int d = 0; d < 3; d++) reference[i][d] = atom->x0[i][d];
   const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
-  const CSPH::CellList cells(reference, max_support, periodic, domain->boxlo, domain->boxhi);
+  const CSPH::CellList cells(reference, largest_support(), periodic, domain->boxlo, domain->boxhi);
 
   std::vector<int> count(nlocal), partners;
   std::vector<Vec3> offsets;
@@ -314,33 +319,72 @@ void PairCSPH::build_partners()
   MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
   fix_partners->reserve(maxpartner);
 
-  std::vector<double> volumes;
-  std::vector<Vec3> weights;
+  double worst = 1.0;
+  tagint worst_atom = 0;
+  int poor = 0;
   for (int j = 0, first = 0; j < nlocal; first += count[j], j++) {
-    const int n = count[j];
-    const double support = support_radius[atom->type[j]];
-    if (n == 0)
-      error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(),
-                 tag[j], support);
-    volumes.resize(n);
-    weights.resize(n);
-    for (int k = 0; k < n; k++) volumes[k] = vfrac[partners[first + k]];
-    const double rcond = CSPH::corrected_gradient_weights(
-        kernel, support, active, n, &offsets[first], volumes.data(), weights.data());
-    if (rcond < RCOND_MIN)
-      error->one(FLERR,
-                 "{}: gradient correction matrix of atom {} is singular (reciprocal "
-                 "condition {:.3g}) with {} partners within support {}: the partners are too few "
-                 "or lie on a line or plane; increase the support radius, or use the active "
-                 "keyword for a 1-D or 2-D body",
-                 command(), tag[j], rcond, n, support);
-    fix_partners->npartner[j] = n;
-    for (int k = 0; k < n; k++) {
-      fix_partners->partner[j][k] = tag[partners[first + k]];
-      for (int d = 0; d < 3; d++) fix_partners->weight[j][3 * k + d] = weights[k][d];
+    const double rcond = store_partners(j, count[j], &partners[first], &offsets[first]);
+    if (rcond >= RCOND_WARN) continue;
+    poor++;
+    if (rcond < worst) {
+      worst = rcond;
+      worst_atom = tag[j];
     }
   }
+  warn_ill_conditioned(poor, worst, worst_atom);
   fix_partners->mark_built();
+}
+
+/* ----------------------------------------------------------------------
+   weights of owned atom j from its partners; returns the reciprocal
+   condition number of its correction matrix
+------------------------------------------------------------------------- */
+
+double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *offsets)
+{
+  const tagint *tag = atom->tag;
+  const double support = support_radius[atom->type[j]];
+  if (n == 0)
+    error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(), tag[j],
+               support);
+  std::vector<double> volumes(n);
+  std::vector<Vec3> weights(n);
+  for (int k = 0; k < n; k++) volumes[k] = atom->vfrac[partners[k]];
+  const double rcond = CSPH::corrected_gradient_weights(kernel, support, active, n, offsets,
+                                                        volumes.data(), weights.data());
+  if (rcond < RCOND_MIN)
+    error->one(FLERR,
+               "{}: gradient correction matrix of atom {} is singular (reciprocal "
+               "condition {:.3g}) with {} partners within support {}: the partners are too few "
+               "or lie on a line or plane; increase the support radius, or use the active "
+               "keyword for a 1-D or 2-D body",
+               command(), tag[j], rcond, n, support);
+  fix_partners->npartner[j] = n;
+  for (int k = 0; k < n; k++) {
+    fix_partners->partner[j][k] = tag[partners[k]];
+    for (int d = 0; d < 3; d++) fix_partners->weight[j][3 * k + d] = weights[k][d];
+  }
+  return rcond;
+}
+
+/* ----------------------------------------------------------------------
+   one warning for all processes: how many particles, and the worst one
+------------------------------------------------------------------------- */
+
+void PairCSPH::warn_ill_conditioned(int poor, double worst, tagint worst_atom) const
+{
+  int total = 0;
+  double global_worst = 1.0;
+  MPI_Allreduce(&poor, &total, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&worst, &global_worst, 1, MPI_DOUBLE, MPI_MIN, world);
+  tagint mine = worst == global_worst ? worst_atom : 0, atom_id = 0;
+  MPI_Allreduce(&mine, &atom_id, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "{}: {} particles have an ill-conditioned gradient correction (worst: atom "
+                   "{}, reciprocal condition {:.3g}): their gradients amplify round-off; check "
+                   "the particle layout or increase the support radius",
+                   command(), total, atom_id, global_worst);
 }
 
 /* ----------------------------------------------------------------------

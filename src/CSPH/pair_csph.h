@@ -77,7 +77,10 @@ class PairCSPH : public Pair {
   int maxindex;
 
   void allocate();
+  double largest_support() const;
   void build_partners();
+  double store_partners(int, int, const int *, const CSPH::Vec3 *);
+  void warn_ill_conditioned(int, double, tagint) const;
   int find_partners(int, const CSPH::CellList &, std::vector<int> &,
                     std::vector<CSPH::Vec3> &) const;
 };

@@ -35,7 +35,11 @@ protected:
         const char *args[] = {"csph_test", "-log", "none", "-screen", "none", "-nocite"};
         lmp                = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
     }
-    void TearDown() override { delete lmp; }
+    void TearDown() override
+    {
+        delete lmp;
+        lmp = nullptr;
+    }
 
     void command(const std::string &line) { lmp->input->one(line); }
     void commands(const std::vector<std::string> &lines)

@@ -119,6 +119,34 @@ TEST_F(CSPHErrors, RespaIsRefused)
     expect_error("run 0", "Fix csph/integrate does not support run_style respa");
 }
 
+// warnings go to the screen: run a second instance that writes it to a file
+TEST_F(CSPHErrors, IllConditionedAndLargeStepWarnings)
+{
+    delete lmp;
+    const std::string screen = ::testing::TempDir() + "csph_warnings.txt";
+    const char *args[] = {"csph_test", "-log", "none", "-screen", screen.c_str(), "-nocite"};
+    lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+    make_block(4, 4, 2, 0.0);
+    for (int i = 0; i < nlocal(); i++) {    // two layers 0.001 apart: nearly coplanar partners
+        lmp->atom->x[i][2] *= 1.0e-3;
+        lmp->atom->x0[i][2] *= 1.0e-3;
+    }
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "fix move all csph/integrate",
+              "timestep 0.1", "run 0 post no"});
+    delete lmp;
+    lmp = nullptr;
+    FILE *fp = fopen(screen.c_str(), "r");
+    ASSERT_NE(fp, nullptr);
+    std::string text;
+    char line[1024];
+    while (fgets(line, sizeof(line), fp)) text += line;
+    fclose(fp);
+    EXPECT_NE(text.find("32 particles have an ill-conditioned gradient correction"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("exceeds the wave crossing time"), std::string::npos) << text;
+}
+
 TEST_F(CSPHErrors, InvertedParticle)
 {
     body();

@@ -68,8 +68,7 @@ with tempfile.TemporaryDirectory() as scratch:
 
     lammps(1, script, scratch, data="straight.data", steps=STEPS // 2, out="first",
            save="half.restart")
-    lammps(2, continuation, scratch, restart="half.restart", steps=STEPS - STEPS // 2,
-           final="continued.dump")
+    lammps(2, continuation, scratch, restart="half.restart", upto=STEPS, final="continued.dump")
     restart_error = largest_difference(serial, final_state(os.path.join(scratch,
                                                                         "continued.dump")))
     print(f"restart at step {STEPS // 2} (continued on 2 ranks) vs uninterrupted: "
