@@ -73,6 +73,13 @@ AtomVecCSPH::AtomVecCSPH(LAMMPS *lmp) :
 
 /* ---------------------------------------------------------------------- */
 
+void AtomVecCSPH::process_args(int narg, char **arg)
+{
+  if (narg > 0) error->all(FLERR, 1, "Atom style csph takes no arguments, got {}", arg[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void AtomVecCSPH::grow_pointers()
 {
   rmass = atom->rmass;

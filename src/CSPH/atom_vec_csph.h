@@ -28,6 +28,7 @@ class AtomVecCSPH : public AtomVec {
  public:
   AtomVecCSPH(class LAMMPS *);
 
+  void process_args(int, char **) override;
   void grow_pointers() override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;

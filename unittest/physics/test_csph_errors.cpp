@@ -93,6 +93,26 @@ TEST_F(CSPHErrors, SetupRequirements)
     expect_error("run 0", "requires atom style csph");
 }
 
+TEST_F(CSPHErrors, AtomStyleAndDataFile)
+{
+    expect_error("atom_style csph extra", "Atom style csph takes no arguments, got extra");
+    const std::string file = ::testing::TempDir() + "csph_bad_volume.data";
+    FILE *fp = fopen(file.c_str(), "w");
+    fputs("bad volume\n\n1 atoms\n1 atom types\n\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
+          "Atoms # csph\n\n1 1 0.0 1000.0 0.5 0.5 0.5 0.5 0.5 0.5\n",
+          fp);
+    fclose(fp);
+    commands({"units si", "atom_style csph"});
+    expect_error("read_data " + file, "Invalid volume 0 of atom 1 in Atoms section of data file");
+    command("clear");
+    commands({"units si", "atom_style csph", "region box block 0 1 0 1 0 1", "create_box 1 box",
+              "compute state all csph/atom J"});
+    expect_error("run 0", "Compute csph/atom requires a csph pair style");
+    command("uncompute state");
+    command("fix dt all csph/dt 0.3");
+    expect_error("run 0", "Fix csph/dt requires a csph pair style");
+}
+
 TEST_F(CSPHErrors, DegenerateNeighbourhoods)
 {
     body();
