@@ -30,15 +30,15 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixCSPHPartners::FixCSPHPartners(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), built(0),
-    maxpartner(1)
+    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), history(nullptr),
+    built(0), maxpartner(1), nweight(3), with_history(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix CSPH/PARTNERS command: internal fix, no arguments");
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
   stores_ids = 1;
-  maxexchange = 1 + 4 * maxpartner;
+  update_exchange_size();
 
   FixCSPHPartners::grow_arrays(atom->nmax);
   for (int i = 0; i < atom->nlocal; i++) npartner[i] = 0;
@@ -55,6 +55,7 @@ FixCSPHPartners::~FixCSPHPartners()
   memory->destroy(npartner);
   memory->destroy(partner);
   memory->destroy(weight);
+  memory->destroy(history);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -62,6 +63,30 @@ FixCSPHPartners::~FixCSPHPartners()
 int FixCSPHPartners::setmask()
 {
   return 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::configure(int weights_per_partner, bool with_reference_history)
+{
+  if (weights_per_partner == nweight && int(with_reference_history) == with_history) return;
+  nweight = weights_per_partner;
+  with_history = with_reference_history;
+  built = 0;
+  memory->destroy(weight);
+  memory->destroy(history);
+  const int nmax = atom->nmax;
+  memory->create(weight, nmax, nweight * maxpartner, "csph/partners:weight");
+  if (with_history) memory->create(history, nmax, 9, "csph/partners:history");
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  update_exchange_size();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::update_exchange_size()
+{
+  maxexchange = 1 + (1 + nweight) * maxpartner + 9 * with_history;
 }
 
 /* ----------------------------------------------------------------------
@@ -79,27 +104,28 @@ void FixCSPHPartners::reserve(int n)
 void FixCSPHPartners::reallocate(int nmax, int newmax)
 {
   memory->grow(npartner, nmax, "csph/partners:npartner");
+  if (with_history) memory->grow(history, nmax, 9, "csph/partners:history");
   if (newmax == maxpartner) {
     memory->grow(partner, nmax, maxpartner, "csph/partners:partner");
-    memory->grow(weight, nmax, 3 * maxpartner, "csph/partners:weight");
+    memory->grow(weight, nmax, nweight * maxpartner, "csph/partners:weight");
     return;
   }
   // the second index changes: copy row by row into fresh arrays
   tagint **new_partner;
   double **new_weight;
   memory->create(new_partner, nmax, newmax, "csph/partners:partner");
-  memory->create(new_weight, nmax, 3 * newmax, "csph/partners:weight");
+  memory->create(new_weight, nmax, nweight * newmax, "csph/partners:weight");
   const int nold = partner ? atom->nlocal : 0;
   for (int i = 0; i < nold && i < nmax; i++) {
     std::memcpy(new_partner[i], partner[i], sizeof(tagint) * npartner[i]);
-    std::memcpy(new_weight[i], weight[i], sizeof(double) * 3 * npartner[i]);
+    std::memcpy(new_weight[i], weight[i], sizeof(double) * nweight * npartner[i]);
   }
   memory->destroy(partner);
   memory->destroy(weight);
   partner = new_partner;
   weight = new_weight;
   maxpartner = newmax;
-  maxexchange = 1 + 4 * maxpartner;
+  update_exchange_size();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -115,7 +141,8 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
   std::memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
-  std::memcpy(weight[j], weight[i], sizeof(double) * 3 * npartner[i]);
+  std::memcpy(weight[j], weight[i], sizeof(double) * nweight * npartner[i]);
+  if (with_history) std::memcpy(history[j], history[i], sizeof(double) * 9);
 }
 
 /* ----------------------------------------------------------------------
@@ -125,10 +152,12 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
 void FixCSPHPartners::set_arrays(int i)
 {
   npartner[i] = 0;
+  if (with_history)
+    for (int c = 0; c < 9; c++) history[i][c] = (c % 4 == 0) ? 1.0 : 0.0;
 }
 
 /* ----------------------------------------------------------------------
-   record of one atom: count, then ID and 3 weights per partner
+   record of one atom: count, then ID and weights per partner, then F_r
 ------------------------------------------------------------------------- */
 
 int FixCSPHPartners::pack_record(int i, double *buf)
@@ -137,8 +166,10 @@ int FixCSPHPartners::pack_record(int i, double *buf)
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
-    for (int d = 0; d < 3; d++) buf[m++] = weight[i][3 * k + d];
+    for (int w = 0; w < nweight; w++) buf[m++] = weight[i][nweight * k + w];
   }
+  if (with_history)
+    for (int c = 0; c < 9; c++) buf[m++] = history[i][c];
   return m;
 }
 
@@ -153,8 +184,10 @@ int FixCSPHPartners::unpack_record(int i, const double *buf)
                atom->tag[i], npartner[i], maxpartner);
   for (int k = 0; k < npartner[i]; k++) {
     partner[i][k] = (tagint) ubuf(buf[m++]).i;
-    for (int d = 0; d < 3; d++) weight[i][3 * k + d] = buf[m++];
+    for (int w = 0; w < nweight; w++) weight[i][nweight * k + w] = buf[m++];
   }
+  if (with_history)
+    for (int c = 0; c < 9; c++) history[i][c] = buf[m++];
   return m;
 }
 
@@ -177,10 +210,10 @@ int FixCSPHPartners::unpack_exchange(int nlocal, double *buf)
 void FixCSPHPartners::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[2] = {double(built), double(maxpartner)};
+  double list[4] = {double(built), double(maxpartner), double(nweight), double(with_history)};
   int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), 2, fp);
+  fwrite(list, sizeof(double), 4, fp);
 }
 
 /* ----------------------------------------------------------------------
@@ -190,8 +223,9 @@ void FixCSPHPartners::write_restart(FILE *fp)
 void FixCSPHPartners::restart(char *buf)
 {
   const auto *list = (double *) buf;
-  built = static_cast<int>(list[0]);
+  configure(static_cast<int>(list[2]), static_cast<int>(list[3]) != 0);
   reserve(static_cast<int>(list[1]));
+  built = static_cast<int>(list[0]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -218,14 +252,14 @@ void FixCSPHPartners::unpack_restart(int nlocal, int nth)
 
 int FixCSPHPartners::size_restart(int i)
 {
-  return 2 + 4 * npartner[i];
+  return 2 + (1 + nweight) * npartner[i] + 9 * with_history;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixCSPHPartners::maxsize_restart()
 {
-  return 2 + 4 * maxpartner;
+  return 2 + (1 + nweight) * maxpartner + 9 * with_history;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -233,5 +267,7 @@ int FixCSPHPartners::maxsize_restart()
 double FixCSPHPartners::memory_usage()
 {
   const double nmax = atom->nmax;
-  return nmax * (sizeof(int) + maxpartner * (sizeof(tagint) + 3 * sizeof(double)));
+  return nmax *
+      (sizeof(int) + maxpartner * (sizeof(tagint) + nweight * sizeof(double)) +
+       9.0 * with_history * sizeof(double));
 }

@@ -33,6 +33,10 @@ class FixCSPHPartners : public Fix {
   ~FixCSPHPartners() override;
   int setmask() override;
 
+  // weights per partner, and whether each atom carries a reference deformation gradient F_r
+  // (updated Lagrangian); changing either discards the stored partners
+  void configure(int weights_per_partner, bool with_history);
+  int weights_per_partner() const { return nweight; }
   void reserve(int);
   void mark_built() { built = 1; }
   void mark_stale() { built = 0; }
@@ -41,7 +45,8 @@ class FixCSPHPartners : public Fix {
 
   int *npartner;       // partners of each owned atom
   tagint **partner;    // their atom IDs, ascending
-  double **weight;     // 3 gradient weights per partner
+  double **weight;     // nweight weights per partner
+  double **history;    // F_r per atom, row-major, if configured (else nullptr)
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -59,6 +64,9 @@ class FixCSPHPartners : public Fix {
  private:
   int built;
   int maxpartner;
+  int nweight;
+  int with_history;
+  void update_exchange_size();
   int pack_record(int, double *);
   int unpack_record(int, const double *);
   void reallocate(int, int);

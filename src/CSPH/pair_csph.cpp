@@ -48,8 +48,9 @@ static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
 /* ---------------------------------------------------------------------- */
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
-    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr), nmax_state(0),
-    partner_offset(nullptr), partner_index(nullptr), maxindex(0)
+    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr), fstd(nullptr),
+    qsum(nullptr), volume_at_update(nullptr), max_increment(0.0), comm_stage(COMM_GRADIENT),
+    nmax_state(0), partner_offset(nullptr), partner_index(nullptr), maxindex(0)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -69,6 +70,9 @@ PairCSPH::~PairCSPH()
     memory->destroy(support_radius);
   }
   memory->destroy(defgrad);
+  memory->destroy(fstd);
+  memory->destroy(qsum);
+  memory->destroy(volume_at_update);
   memory->destroy(partner_offset);
   memory->destroy(partner_index);
 }
@@ -127,8 +131,9 @@ void PairCSPH::settings(int narg, char **arg)
       if (!valid)
         error->all(FLERR, iarg + 1, "{}: invalid active directions {}; expected {}", command(),
                    value, three_d ? "x, y, z, xy, xz, yz or xyz" : "x, y or xy (2d simulation)");
-    } else {
-      error->all(FLERR, iarg, "{}: unknown keyword {}; expected kernel or active", command(), key);
+    } else if (!parse_setting(key, value, iarg)) {
+      error->all(FLERR, iarg, "{}: unknown keyword {}; expected {}", command(), key,
+                 setting_keywords());
     }
   }
   active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
@@ -209,6 +214,7 @@ void PairCSPH::init_style()
       fix_partners = dynamic_cast<FixCSPHPartners *>(
           modify->add_fix(fmt::format("{} all CSPH/PARTNERS", PARTNER_FIX_ID)));
   }
+  fix_partners->configure(weights_per_partner(), has_history());
   // the minimum image of a reference offset must be unique
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < domain->dimension; d++)
@@ -241,20 +247,22 @@ double PairCSPH::init_one(int i, int j)
 
 void PairCSPH::setup()
 {
-  if (!fix_partners->is_built()) build_partners();
+  if (!fix_partners->is_built()) {
+    build_partners(atom->x0, atom->vfrac);
+    reference_built();
+  }
   grow_state();
 }
 
 /* ----------------------------------------------------------------------
    partners of owned atom j: other atoms within its support radius in the
-   reference configuration (x0, minimum image), in ascending ID order so
+   reference configuration (positions, minimum image), in ascending ID order so
    that every sum is independent of how atoms are spread over processes
 ------------------------------------------------------------------------- */
 
-int PairCSPH::find_partners(int j, const CSPH::CellList &cells, std::vector<int> &found,
-                            std::vector<Vec3> &offsets) const
+int PairCSPH::find_partners(int j, double **x0, const CSPH::CellList &cells,
+                            std::vector<int> &found, std::vector<Vec3> &offsets) const
 {
-  double **x0 = atom->x0;
   const tagint *tag = atom->tag;
   const double support = support_radius[atom->type[j]];
   std::vector<int> near;
@@ -292,11 +300,11 @@ int PairCSPH::find_partners(int j, const CSPH::CellList &cells, std::vector<int>
 }
 
 /* ----------------------------------------------------------------------
-   reference partners and their corrected-gradient weights, once
-   candidates are the owned and ghost atoms, binned by reference position
+   partners and weights in the reference configuration given by positions
+   and volumes of owned and ghost atoms (x0 and vfrac at the first run)
 ------------------------------------------------------------------------- */
 
-void PairCSPH::build_partners()
+void PairCSPH::build_partners(double **positions, const double *volumes)
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
@@ -304,7 +312,7 @@ void PairCSPH::build_partners()
 
   std::vector<std::array<double, 3>> reference(nall);
   for (int i = 0; i < nall; i++)
-    for (int d = 0; d < 3; d++) reference[i][d] = atom->x0[i][d];
+    for (int d = 0; d < 3; d++) reference[i][d] = positions[i][d];
   const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
   const CSPH::CellList cells(reference, largest_support(), periodic, domain->boxlo, domain->boxhi);
 
@@ -312,7 +320,7 @@ void PairCSPH::build_partners()
   std::vector<Vec3> offsets;
   int mymax = 0;
   for (int j = 0; j < nlocal; j++) {
-    count[j] = find_partners(j, cells, partners, offsets);
+    count[j] = find_partners(j, positions, cells, partners, offsets);
     mymax = std::max(mymax, count[j]);
   }
   int maxpartner = 0;
@@ -323,7 +331,7 @@ void PairCSPH::build_partners()
   tagint worst_atom = 0;
   int poor = 0;
   for (int j = 0, first = 0; j < nlocal; first += count[j], j++) {
-    const double rcond = store_partners(j, count[j], &partners[first], &offsets[first]);
+    const double rcond = store_partners(j, count[j], &partners[first], &offsets[first], volumes);
     if (rcond >= RCOND_WARN) continue;
     poor++;
     if (rcond < worst) {
@@ -340,7 +348,8 @@ void PairCSPH::build_partners()
    condition number of its correction matrix
 ------------------------------------------------------------------------- */
 
-double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *offsets)
+double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *offsets,
+                                const double *all_volumes)
 {
   const tagint *tag = atom->tag;
   const double support = support_radius[atom->type[j]];
@@ -349,7 +358,7 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
                support);
   std::vector<double> volumes(n);
   std::vector<Vec3> weights(n);
-  for (int k = 0; k < n; k++) volumes[k] = atom->vfrac[partners[k]];
+  for (int k = 0; k < n; k++) volumes[k] = all_volumes[partners[k]];
   const double rcond = CSPH::corrected_gradient_weights(kernel, support, active, n, offsets,
                                                         volumes.data(), weights.data());
   if (rcond < RCOND_MIN)
@@ -360,10 +369,13 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
                "keyword for a 1-D or 2-D body",
                command(), tag[j], rcond, n, support);
   fix_partners->npartner[j] = n;
+  const int stride = fix_partners->weights_per_partner();
+  double *row = fix_partners->weight[j];
   for (int k = 0; k < n; k++) {
     fix_partners->partner[j][k] = tag[partners[k]];
-    for (int d = 0; d < 3; d++) fix_partners->weight[j][3 * k + d] = weights[k][d];
+    for (int d = 0; d < 3; d++) row[stride * k + d] = weights[k][d];
   }
+  if (stride > 3) extra_weights(support, n, offsets, volumes.data(), weights.data(), row);
   return rcond;
 }
 
@@ -457,6 +469,11 @@ void PairCSPH::grow_state()
   if (atom->nmax <= nmax_state) return;
   nmax_state = atom->nmax;
   memory->grow(defgrad, nmax_state, 9, "pair:defgrad");
+  if (weights_per_partner() > 3) {
+    memory->grow(fstd, nmax_state, 9, "pair:fstd");
+    memory->grow(qsum, nmax_state, 9, "pair:qsum");
+  }
+  if (has_history()) memory->grow(volume_at_update, nmax_state, "pair:volume_at_update");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -535,6 +552,8 @@ double PairCSPH::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += 9.0 * nmax_state * sizeof(double);
+  if (fstd) bytes += 18.0 * nmax_state * sizeof(double);
+  if (volume_at_update) bytes += (double) nmax_state * sizeof(double);
   bytes += (double) maxindex * sizeof(int) + (atom->nlocal + 1.0) * sizeof(int);
   return bytes;
 }

@@ -63,12 +63,40 @@ class PairCSPH : public Pair {
   std::vector<CSPH::Material> materials;    // per atom type, index 0 unused
   double *support_radius;                   // per atom type
   class FixCSPHPartners *fix_partners;
-  double **defgrad;    // per owned atom, 9 values
+  double **defgrad;            // per owned atom, 9 values
+  double **fstd;               // stabilised: standard incremental gradient per atom (and ghost)
+  double **qsum;               // stabilised: sum_j s_jl S_j per atom (and ghost)
+  double *volume_at_update;    // updated Lagrangian: volume in the new reference
+  double max_increment;        // largest |f - I| in the last force pass on this process
+  int comm_stage;
   int nmax_state;
 
+  template <bool HISTORY, bool STABILISED> void force_pass(int eflag, double eta);
+  void standard_gradients();
+  void stabilisation_forces(double eta);
+  CSPH::Mat3 incremental_gradient(int j, bool stabilised, double eta) const;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
   std::string command() const;
+  // hooks for derived styles: extra pair_style keywords, weights and per-atom history
+  virtual bool parse_setting(const std::string &, const std::string &, int) { return false; }
+  virtual std::string setting_keywords() const { return "kernel or active"; }
+  virtual int weights_per_partner() const { return 3; }
+  virtual bool has_history() const { return false; }
+  // fills weights 3.. of each partner's row from offsets, volumes and gradient weights
+  virtual void extra_weights(double, int, const CSPH::Vec3 *, const double *, const CSPH::Vec3 *,
+                             double *)
+  {
+  }
+  virtual void reference_built() {}
+  void build_partners(double **positions, const double *volumes);
   void refresh_partner_indices();
   void grow_state();
+  enum CommStage { COMM_GRADIENT, COMM_VOLUME };
   void set_rho(int i, double J) const;
 
  private:
@@ -78,10 +106,9 @@ class PairCSPH : public Pair {
 
   void allocate();
   double largest_support() const;
-  void build_partners();
-  double store_partners(int, int, const int *, const CSPH::Vec3 *);
+  double store_partners(int, int, const int *, const CSPH::Vec3 *, const double *);
   void warn_ill_conditioned(int, double, tagint) const;
-  int find_partners(int, const CSPH::CellList &, std::vector<int> &,
+  int find_partners(int, double **, const CSPH::CellList &, std::vector<int> &,
                     std::vector<CSPH::Vec3> &) const;
 };
 

@@ -1,4 +1,5 @@
-# Unit tests of the LAMMPS-independent CSPH numerics headers (kernel, corrections, materials).
+# Unit tests of the LAMMPS-independent CSPH numerics headers (kernel, corrections, Hessian,
+# materials).
 # Pure googletest executables: they include the headers from src/CSPH and need only Eigen.
 
 # googletest: prefer the targets of LAMMPS's bundled googletest (unittest/ of the LAMMPS tree
@@ -25,7 +26,7 @@ endif()
 
 set(_csph_numerics_include "${CMAKE_SOURCE_DIR}/src/CSPH")
 
-foreach(_name kernel correction material)
+foreach(_name kernel correction hessian material)
   set(_target test_csph_${_name})
   add_executable(${_target} ${_target}.cpp)
   target_compile_features(${_target} PRIVATE cxx_std_17)
