@@ -152,6 +152,13 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
 void FixCSPHPartners::set_arrays(int i)
 {
   npartner[i] = 0;
+  reset_history(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::reset_history(int i)
+{
   if (with_history)
     for (int c = 0; c < 9; c++) history[i][c] = (c % 4 == 0) ? 1.0 : 0.0;
 }

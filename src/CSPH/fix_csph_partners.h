@@ -38,6 +38,7 @@ class FixCSPHPartners : public Fix {
   void configure(int weights_per_partner, bool with_history);
   int weights_per_partner() const { return nweight; }
   void reserve(int);
+  void reset_history(int);    // F_r = I
   void mark_built() { built = 1; }
   void mark_stale() { built = 0; }
   bool is_built() const { return built != 0; }

@@ -1,0 +1,232 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "pair_csph_ulsph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "csph_hessian.h"
+#include "error.h"
+#include "fix_csph_partners.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using CSPH::Mat3;
+using CSPH::Vec3;
+
+using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+/* ---------------------------------------------------------------------- */
+
+PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
+    PairCSPH(lmp), update_every(20), adaptive(0.0), eta(0.0), hscale(1.0), last_update(0),
+    updates_this_run(0), largest_increment(0.0)
+{
+  comm_forward = 9;
+  comm_reverse = 9;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::settings(int narg, char **arg)
+{
+  update_every = 20;
+  adaptive = 0.0;
+  eta = 0.0;
+  hscale = 1.0;
+  PairCSPH::settings(narg, arg);
+}
+
+/* ----------------------------------------------------------------------
+   update N, adaptive threshold, eta value, hscale value
+------------------------------------------------------------------------- */
+
+bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &value, int iarg)
+{
+  if (key == "update") {
+    update_every = utils::inumeric(FLERR, value, false, lmp);
+    if (update_every < 0)
+      error->all(FLERR, iarg + 1, "{}: update interval must be >= 0 (0: none), got {}", command(),
+                 value);
+    return true;
+  }
+  double *target = nullptr;
+  if (key == "adaptive") target = &adaptive;
+  if (key == "eta") target = &eta;
+  if (key == "hscale") target = &hscale;
+  if (!target) return false;
+  *target = utils::numeric(FLERR, value, false, lmp);
+  const bool positive_required = key == "hscale";
+  if (!std::isfinite(*target) || *target < 0.0 || (positive_required && *target == 0.0))
+    error->all(FLERR, iarg + 1, "{}: {} must be {} and finite, got {}", command(), key,
+               positive_required ? "positive" : ">= 0", value);
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string PairCSPHULSPH::setting_keywords() const
+{
+  return "kernel, active, update, adaptive, eta or hscale";
+}
+
+/* ----------------------------------------------------------------------
+   stabilised weights w_jk = g_jk + eta Hhat_jk h and s_jk = g_jk . h
+------------------------------------------------------------------------- */
+
+void PairCSPHULSPH::extra_weights(double support, int n, const Vec3 *offsets, const double *volumes,
+                                  const Vec3 *gradient, double *row)
+{
+  std::vector<Mat3> hessian(n);
+  const double rcond =
+      CSPH::corrected_hessian_weights(kernel, support, active, n, offsets, volumes, hessian.data());
+  if (rcond <= 0.0)
+    error->one(FLERR, "{}: the second-moment matrix of a particle's partners is singular",
+               command());
+  const Vec3 h = active.project(Vec3::Constant(0.5 * hscale * support));
+  const int stride = weights_per_partner();
+  for (int k = 0; k < n; k++) {
+    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(gradient[k], hessian[k], h, eta);
+    for (int d = 0; d < 3; d++) row[stride * k + 3 + d] = sw.w[d];
+    row[stride * k + 6] = sw.s;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::setup()
+{
+  PairCSPH::setup();
+  updates_this_run = 0;
+}
+
+/* ----------------------------------------------------------------------
+   the first reference is the configuration x0: F_r = I
+------------------------------------------------------------------------- */
+
+void PairCSPHULSPH::reference_built()
+{
+  for (int i = 0; i < atom->nlocal; i++) fix_partners->reset_history(i);
+  last_update = update->ntimestep;
+  largest_increment = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairCSPHULSPH::update_due() const
+{
+  if (update_every > 0 && update->ntimestep - last_update >= update_every) return true;
+  return adaptive > 0.0 && largest_increment > adaptive;
+}
+
+/* ----------------------------------------------------------------------
+   F_r <- f F_r with the old operator, then partners and weights rebuilt in
+   the current configuration with the current volumes: f = I afterwards
+------------------------------------------------------------------------- */
+
+void PairCSPHULSPH::update_reference()
+{
+  const bool stabilised = eta > 0.0;
+  if (stabilised) {
+    standard_gradients();
+    comm_stage = COMM_GRADIENT;
+    comm->forward_comm(this, 9);
+  }
+  for (int j = 0; j < atom->nlocal; j++) {
+    Eigen::Map<RowMajor3> history(fix_partners->history[j]);
+    const Mat3 F = incremental_gradient(j, stabilised, eta) * history;
+    const double J = F.determinant();
+    if (!(J > 0.0))
+      error->one(FLERR,
+                 "{}: atom {} is inverted or undefined (J = {}) at the reference update "
+                 "of step {}",
+                 command(), atom->tag[j], J, update->ntimestep);
+    history = F;
+    volume_at_update[j] = J * atom->vfrac[j];
+  }
+  comm_stage = COMM_VOLUME;
+  comm->forward_comm(this, 1);
+  build_partners(atom->x, volume_at_update);
+  refresh_partner_indices();
+  last_update = update->ntimestep;
+  largest_increment = 0.0;
+  updates_this_run++;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (neighbor->ago == 0) refresh_partner_indices();
+  grow_state();
+  if (update_due()) update_reference();
+  if (eta > 0.0) {
+    standard_gradients();
+    comm_stage = COMM_GRADIENT;
+    comm->forward_comm(this, 9);
+    force_pass<true, true>(eflag, eta);
+    comm->reverse_comm(this, 9);
+    stabilisation_forces(eta);
+  } else {
+    force_pass<true, false>(eflag, 0.0);
+  }
+  if (adaptive > 0.0)
+    MPI_Allreduce(&max_increment, &largest_increment, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::finish()
+{
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: {} reference updates in this run (update {}, adaptive {})\n",
+                   command(), updates_this_run, update_every, adaptive);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::write_restart_settings(FILE *fp)
+{
+  PairCSPH::write_restart_settings(fp);
+  const double values[4] = {double(update_every), adaptive, eta, hscale};
+  fwrite(values, sizeof(double), 4, fp);
+  fwrite(&last_update, sizeof(bigint), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::read_restart_settings(FILE *fp)
+{
+  PairCSPH::read_restart_settings(fp);
+  double values[4] = {0.0, 0.0, 0.0, 1.0};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, values, sizeof(double), 4, fp, nullptr, error);
+    utils::sfread(FLERR, &last_update, sizeof(bigint), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(values, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&last_update, 1, MPI_LMP_BIGINT, 0, world);
+  update_every = static_cast<int>(values[0]);
+  adaptive = values[1];
+  eta = values[2];
+  hscale = values[3];
+}
