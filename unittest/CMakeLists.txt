@@ -15,7 +15,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/numerics/CMakeLists.txt")
 endif()
 
 # physics through LAMMPS
-foreach(name tlsph errors)
+foreach(name tlsph ulsph errors)
   add_executable(test_csph_${name} physics/test_csph_${name}.cpp)
   target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
   target_include_directories(test_csph_${name} PRIVATE physics)
@@ -59,9 +59,10 @@ csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
 # everything the suite runs, so that one build target prepares it
 add_custom_target(csph-tests)
 add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)
-foreach(name tlsph errors)
+foreach(name tlsph ulsph errors)
   add_dependencies(csph-tests test_csph_${name})
 endforeach()
 if(TARGET test_csph_kernel)
-  add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material)
+  add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
+                   test_csph_hessian)
 endif()

@@ -31,11 +31,13 @@ inline double corrected_hessian_weights(const Kernel &kernel, double support,
                                         const ActiveDims &active, int npartner, const Vec3 *offsets,
                                         const double *volumes, Mat3 *weights)
 {
+  // the kernel Hessian has tangential terms in held directions too: keep the active block only
+  const Mat3 keep = Mat3::Identity() - active.held_identity();
   Mat3 moment = Mat3::Zero();
   // third-order sum T_bce = sum_k V_k H_bc d_e, kept as three matrices T_e = sum_k V_k H d_e
   Mat3 third[3] = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
   for (int k = 0; k < npartner; ++k) {
-    weights[k] = volumes[k] * kernel_hessian(kernel, offsets[k], support);
+    weights[k] = volumes[k] * (keep * kernel_hessian(kernel, offsets[k], support) * keep);
     moment.noalias() += volumes[k] * offsets[k] * offsets[k].transpose();
     for (int e = 0; e < 3; e++) third[e] += offsets[k][e] * weights[k];
   }

@@ -415,7 +415,7 @@ TEST_P(HessianTest, ActiveBlockHasNoCouplingToHeldDirections)
 // quadratic field in the x-y plane gets H_zz ~ -0.5 of its Hessian in 2-D. Harmless only while the
 // caller projects h onto the active directions. Enable when corrected_hessian_weights zeroes the
 // held rows and columns.
-TEST_P(HessianTest, DISABLED_HeldDirectionsGetNoWeight)
+TEST_P(HessianTest, HeldDirectionsGetNoWeight)
 {
   const Kernel k = kernel();
   const Cloud c = cloud();
@@ -477,9 +477,10 @@ TEST_P(HessianTest, UnperturbedInteriorNeedsNoCorrection)
   const Site s = sites(dim())[0];
   const HessianWeights w = hessian_at(k, c, c.index(s.i, s.j, s.k), SUPPORT);
   EXPECT_GT(w.rcond, 0.0);
+  const Mat3 P = active_identity(c.active);    // (the held block: see HeldDirectionsGetNoWeight)
   for (int n = 0; n < w.nb.size(); ++n) {
     const Mat3 raw = w.nb.volume[n] * CSPH::kernel_hessian(k, w.nb.offset[n], SUPPORT);
-    EXPECT_LT((w.H[n] - raw).norm(), 1e-12 * weight_scale(w));
+    EXPECT_LT((P * (w.H[n] - raw) * P).norm(), 1e-12 * weight_scale(w));
   }
 }
 
