@@ -41,16 +41,17 @@ def largest_difference(a, b):
 
 
 failures = []
-with tempfile.TemporaryDirectory() as scratch:
-    maker = os.path.join(folder, "make_cylinder.py")
-    for name, extra in (("straight", []), ("rotated", ["--rotate", "30", "20"])):
-        subprocess.run(["/usr/bin/python3", maker, "--length", "0.972",
-                        os.path.join(scratch, f"{name}.data")] + extra, check=True,
-                       capture_output=True)
+STYLES = {"tl": "csph/tlsph", "ul": "csph/ulsph update 3", "sul": "csph/ulsph update 3 eta 0.3"}
+
+
+def check_style(label, style, scratch):
+    """rank counts, restart and rotation for one pair style; the stabilised form is reported
+    for rotation only, as its stabilisation vector h is fixed in the laboratory frame"""
+    print(f"--- {label}: pair_style {style}")
     script = os.path.join(folder, "in.cylinder")
     for ranks in (1, 2, 4):
         lammps(ranks, script, scratch, data="straight.data", steps=STEPS, out=f"np{ranks}",
-               final=f"np{ranks}.dump")
+               final=f"np{ranks}.dump", pair=style)
     serial_tip = tip_history(os.path.join(scratch, "np1.tip.dat"))
     serial = final_state(os.path.join(scratch, "np1.dump"))
     tip_scale = max(row[4] for row in serial_tip)
@@ -62,30 +63,40 @@ with tempfile.TemporaryDirectory() as scratch:
         print(f"{ranks} ranks vs 1: tip history {tip_error:.2e} m (max |u| {tip_scale:.3f} m), "
               f"final state {state_error:.2e}")
         if len(tip) != len(serial_tip) or tip_error > 1e-12 * max(tip_scale, 1.0):
-            failures.append(f"tip history on {ranks} ranks differs by {tip_error}")
+            failures.append(f"{label}: tip history on {ranks} ranks differs by {tip_error}")
         if state_error > 1e-10:
-            failures.append(f"final state on {ranks} ranks differs by {state_error}")
+            failures.append(f"{label}: final state on {ranks} ranks differs by {state_error}")
 
     lammps(1, script, scratch, data="straight.data", steps=STEPS // 2, out="first",
-           save="half.restart")
+           save="half.restart", pair=style)
     lammps(2, continuation, scratch, restart="half.restart", upto=STEPS, final="continued.dump")
     restart_error = largest_difference(serial, final_state(os.path.join(scratch,
                                                                         "continued.dump")))
     print(f"restart at step {STEPS // 2} (continued on 2 ranks) vs uninterrupted: "
           f"{restart_error:.2e}")
     if restart_error > 1e-10:
-        failures.append(f"restart continuation differs by {restart_error}")
+        failures.append(f"{label}: restart continuation differs by {restart_error}")
 
     cz, sz = math.cos(math.radians(30)), math.sin(math.radians(30))
     cx, sx = math.cos(math.radians(20)), math.sin(math.radians(20))
     lammps(1, script, scratch, data="rotated.data", steps=STEPS, out="rotated",
-           vx=1.88 * cz, vy=1.88 * sz * cx, vz=1.88 * sz * sx)
+           vx=1.88 * cz, vy=1.88 * sz * cx, vz=1.88 * sz * sx, pair=style)
     rotated_tip = tip_history(os.path.join(scratch, "rotated.tip.dat"))
     rotation_error = max(abs(r[4] - s[4]) for r, s in zip(serial_tip, rotated_tip))
     print(f"rotated 30 deg about z, 20 deg about x: largest |u_tip| difference "
           f"{rotation_error:.2e} m of {tip_scale:.3f} m")
-    if rotation_error > 1e-9 * tip_scale:
-        failures.append(f"rotated cylinder tip magnitude differs by {rotation_error}")
+    if rotation_error > 1e-9 * tip_scale and label != "sul":
+        failures.append(f"{label}: rotated cylinder tip magnitude differs by {rotation_error}")
+
+
+with tempfile.TemporaryDirectory() as scratch:
+    maker = os.path.join(folder, "make_cylinder.py")
+    for name, extra in (("straight", []), ("rotated", ["--rotate", "30", "20"])):
+        subprocess.run(["/usr/bin/python3", maker, "--length", "0.972",
+                        os.path.join(scratch, f"{name}.data")] + extra, check=True,
+                       capture_output=True)
+    for label, style in STYLES.items():
+        check_style(label, style, scratch)
 
 print("\n".join(failures) if failures else "cylinder: all checks passed")
 sys.exit(1 if failures else 0)
