@@ -38,7 +38,7 @@ endforeach()
 # whole runs: examples against analytic solutions, MPI rank-count invariance
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
 set(CSPH_PYTHON /usr/bin/python3)
-csph_add_test(CSPH:example:bar1d_convergence ${CSPH_PYTHON}
+csph_add_test(CSPH:example:bar1d_convergence_and_formulations ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_bar1d.py $<TARGET_FILE:lmp>
               ${CMAKE_SOURCE_DIR}/examples/bar1d)
 csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}

@@ -14,3 +14,14 @@ for n in 40 80 160 320; do
   grep '^CSPH bar1d' "log.bar1d_N$n"
 done
 /usr/bin/python3 "$here/plot_bar1d.py" "$here/out"
+
+# the paper's comparison at 40 particles: total Lagrangian, standard updated Lagrangian and
+# eta-stabilised updated Lagrangian, reference updated every 3 steps, eta = 0.3
+for method in "tl:csph/tlsph active x" "ul:csph/ulsph active x update 3" \
+              "sul:csph/ulsph active x update 3 eta 0.3"; do
+  name=${method%%:*}
+  "$lmp" -in "$here/in.bar1d" -var N 40 -var pair "${method#*:}" -var out "bar1d_$name.dat" \
+    -log "log.bar1d_$name" -screen none -nocite
+  echo "$name: $(grep '^CSPH bar1d' "log.bar1d_$name")"
+done
+/usr/bin/python3 "$here/plot_bar1d_methods.py" "$here/out"

@@ -9,20 +9,32 @@ import sys
 import tempfile
 
 lmp, folder = (os.path.abspath(p) for p in sys.argv[1:3])
+os.environ.setdefault("LAMMPS_POTENTIALS", os.path.join(folder, "..", "..", "potentials"))
 LINE = re.compile(r"CSPH bar1d N (\d+): rms\(u_B - exact\)/u_max = ([0-9.eE+-]+) .* energy "
                   r"change ([0-9.eE+-]+)")
+
+
+def bar(n, pair, scratch):
+    run = subprocess.run([lmp, "-in", os.path.join(folder, "in.bar1d"), "-var", "N", str(n),
+                          "-var", "pair", pair, "-var", "out", os.path.join(scratch, "bar.dat"),
+                          "-log", "none", "-nocite"], cwd=scratch, capture_output=True,
+                         text=True, check=True)
+    match = LINE.search(run.stdout)
+    if not match:
+        sys.exit(f"no result line in the output of N={n}, {pair}:\n{run.stdout[-2000:]}")
+    return float(match.group(2)), float(match.group(3))
+
+
 results = {}
 with tempfile.TemporaryDirectory() as scratch:
     for n in (40, 80, 160):
-        run = subprocess.run([lmp, "-in", os.path.join(folder, "in.bar1d"), "-var", "N", str(n),
-                              "-var", "out", os.path.join(scratch, f"bar{n}.dat"),
-                              "-log", "none", "-nocite"], cwd=scratch, capture_output=True,
-                             text=True, check=True)
-        match = LINE.search(run.stdout)
-        if not match:
-            sys.exit(f"no result line in the output of N={n}:\n{run.stdout[-2000:]}")
-        results[n] = (float(match.group(2)), float(match.group(3)))
-        print(f"N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}")
+        results[n] = bar(n, "csph/tlsph active x", scratch)
+        print(f"TL N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}")
+    standard = bar(40, "csph/ulsph active x update 3", scratch)
+    stabilised = bar(40, "csph/ulsph active x update 3 eta 0.3", scratch)
+print(f"UL every 3 steps, N 40: rms error {standard[0]:.4f}, energy change {standard[1]:+.3e}")
+print(f"stabilised UL (eta 0.3), N 40: rms error {stabilised[0]:.4f}, "
+      f"energy change {stabilised[1]:+.3e}")
 
 failures = []
 if not results[40][0] < 0.09:
@@ -35,5 +47,13 @@ for coarse, fine in ((40, 80), (80, 160)):
 for n, (_, drift) in results.items():
     if not abs(drift) < 3.0e-3:
         failures.append(f"energy change {drift} at N={n} exceeds 3e-3")
+# the paper's result: zero-energy modes spoil the standard updated Lagrangian form, the
+# stabilised one matches the total Lagrangian one
+if not standard[0] > 1.0:
+    failures.append(f"standard UL rms error {standard[0]} is not spoiled (> 1) as expected")
+if not abs(stabilised[0] - results[40][0]) < 0.01:
+    failures.append(f"stabilised UL rms error {stabilised[0]} differs from TL {results[40][0]}")
+if not abs(stabilised[1]) < 3.0e-3:
+    failures.append(f"stabilised UL energy change {stabilised[1]} exceeds 3e-3")
 print("\n".join(failures) if failures else "bar1d: all checks passed")
 sys.exit(1 if failures else 0)
