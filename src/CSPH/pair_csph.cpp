@@ -41,6 +41,8 @@ using CSPH::Vec3;
 
 // below this reciprocal condition number a correction matrix is treated as singular
 static constexpr double RCOND_MIN = 1.0e-8;
+// partners closer to the support radius than this fraction of it are left out
+static constexpr double SUPPORT_TIE = 1.0e-10;
 // below this one it is reported as ill-conditioned
 static constexpr double RCOND_WARN = 1.0e-4;
 static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
@@ -274,7 +276,9 @@ int PairCSPH::find_partners(int j, double **x0, const CSPH::CellList &cells,
     domain->minimum_image(FLERR, delta);
     const Vec3 offset(delta[0], delta[1], delta[2]);
     const Vec3 in_plane = active.project(offset);
-    if (in_plane.norm() >= support) continue;
+    // lattice neighbours exactly at the support radius carry no kernel weight but would enter
+    // the unweighted moment of the Hessian correction depending on round-off: leave them out
+    if (in_plane.norm() >= support * (1.0 - SUPPORT_TIE)) continue;
     if ((offset - in_plane).norm() > 1.0e-8 * support)
       error->one(FLERR,
                  "{}: atoms {} and {} are offset by {} in a held direction: with the "
@@ -375,7 +379,8 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
     fix_partners->partner[j][k] = tag[partners[k]];
     for (int d = 0; d < 3; d++) row[stride * k + d] = weights[k][d];
   }
-  if (stride > 3) extra_weights(support, n, offsets, volumes.data(), weights.data(), row);
+  if (stride > 3)
+    extra_weights(j, support, n, partners, offsets, volumes.data(), weights.data(), row);
   return rcond;
 }
 

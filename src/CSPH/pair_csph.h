@@ -87,9 +87,10 @@ class PairCSPH : public Pair {
   virtual std::string setting_keywords() const { return "kernel or active"; }
   virtual int weights_per_partner() const { return 3; }
   virtual bool has_history() const { return false; }
-  // fills weights 3.. of each partner's row from offsets, volumes and gradient weights
-  virtual void extra_weights(double, int, const CSPH::Vec3 *, const double *, const CSPH::Vec3 *,
-                             double *)
+  // fills weights 3.. of the row of owned atom j from its partners (local indices), their
+  // offsets and volumes, and the gradient weights
+  virtual void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
+                             const CSPH::Vec3 *, double *)
   {
   }
   virtual void reference_built() {}

@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "csph_hessian.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
 #include "neighbor.h"
@@ -37,8 +38,8 @@ using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 /* ---------------------------------------------------------------------- */
 
 PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
-    PairCSPH(lmp), update_every(20), adaptive(0.0), eta(0.0), hscale(1.0), last_update(0),
-    updates_this_run(0), largest_increment(0.0)
+    PairCSPH(lmp), update_every(20), adaptive(0.0), eta(0.0), hscale(1.0), local_frame(false),
+    last_update(0), updates_this_run(0), largest_increment(0.0)
 {
   comm_forward = 9;
   comm_reverse = 9;
@@ -52,6 +53,7 @@ void PairCSPHULSPH::settings(int narg, char **arg)
   adaptive = 0.0;
   eta = 0.0;
   hscale = 1.0;
+  local_frame = false;
   PairCSPH::settings(narg, arg);
 }
 
@@ -66,6 +68,12 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
     if (update_every < 0)
       error->all(FLERR, iarg + 1, "{}: update interval must be >= 0 (0: none), got {}", command(),
                  value);
+    return true;
+  }
+  if (key == "hframe") {
+    if (value != "lab" && value != "local")
+      error->all(FLERR, iarg + 1, "{}: unknown hframe {}; expected lab or local", command(), value);
+    local_frame = value == "local";
     return true;
   }
   double *target = nullptr;
@@ -85,15 +93,16 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
 
 std::string PairCSPHULSPH::setting_keywords() const
 {
-  return "kernel, active, update, adaptive, eta or hscale";
+  return "kernel, active, update, adaptive, eta, hscale or hframe";
 }
 
 /* ----------------------------------------------------------------------
    stabilised weights w_jk = g_jk + eta Hhat_jk h and s_jk = g_jk . h
 ------------------------------------------------------------------------- */
 
-void PairCSPHULSPH::extra_weights(double support, int n, const Vec3 *offsets, const double *volumes,
-                                  const Vec3 *gradient, double *row)
+void PairCSPHULSPH::extra_weights(int j, double support, int n, const int *partners,
+                                  const Vec3 *offsets, const double *volumes, const Vec3 *gradient,
+                                  double *row)
 {
   std::vector<Mat3> hessian(n);
   const double rcond =
@@ -101,13 +110,65 @@ void PairCSPHULSPH::extra_weights(double support, int n, const Vec3 *offsets, co
   if (rcond <= 0.0)
     error->one(FLERR, "{}: the second-moment matrix of a particle's partners is singular",
                command());
-  const Vec3 h = active.project(Vec3::Constant(0.5 * hscale * support));
+  const Vec3 h = stabilisation_vector(j, support, n, partners);
   const int stride = weights_per_partner();
   for (int k = 0; k < n; k++) {
     const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(gradient[k], hessian[k], h, eta);
     for (int d = 0; d < 3; d++) row[stride * k + 3 + d] = sw.w[d];
     row[stride * k + 6] = sw.s;
   }
+}
+
+/* ----------------------------------------------------------------------
+   h = hscale R/2 (e1 + e2 + e3) with e_i the laboratory axes (the paper's
+   reading), or (hframe local) a frame of atom j's partners in the initial
+   configuration X, turned with the rotation of F_r: e1 towards the nearest
+   partner, e2 towards the nearest one more than 60 degrees from e1
+   (orthogonalised), e3 = e1 x e2, ties to the lower atom ID; it depends
+   neither on the orientation of the body nor on its deformation
+------------------------------------------------------------------------- */
+
+Vec3 PairCSPHULSPH::stabilisation_vector(int j, double support, int n, const int *partners) const
+{
+  const double length = 0.5 * hscale * support;
+  if (!local_frame) return active.project(Vec3::Constant(length));
+  double **x0 = atom->x0;
+  std::vector<Vec3> initial(n);
+  for (int k = 0; k < n; k++) {
+    double delta[3];
+    for (int d = 0; d < 3; d++) delta[d] = x0[partners[k]][d] - x0[j][d];
+    domain->minimum_image(FLERR, delta);
+    initial[k] = active.project(Vec3(delta[0], delta[1], delta[2]));
+  }
+  const auto nearest = [&](const auto &accept) {
+    int best = -1;
+    for (int k = 0; k < n; k++)
+      if (accept(initial[k]) &&
+          (best < 0 || initial[k].norm() < initial[best].norm() * (1.0 - 1.0e-9)))
+        best = k;
+    return best;
+  };
+  const Vec3 e1 = initial[nearest([](const Vec3 &) {
+                    return true;
+                  })].normalized();
+  Vec3 h = e1;
+  if (active.count() > 1) {
+    const int second = nearest([&](const Vec3 &d) {
+      return std::abs(d.normalized().dot(e1)) < 0.5;
+    });
+    if (second < 0)
+      error->one(FLERR,
+                 "{}: hframe local: atom {} has no partners in two directions at least 60 "
+                 "degrees apart",
+                 command(), atom->tag[j]);
+    const Vec3 e2 = (initial[second] - initial[second].dot(e1) * e1).normalized();
+    h += e2;
+    if (active.count() > 2) h += e1.cross(e2);
+  }
+  // the rotation of F_r = U S V^T is U V^T
+  const Mat3 history = Eigen::Map<const RowMajor3>(fix_partners->history[j]);
+  const Eigen::JacobiSVD<Mat3> svd(history, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return length * (svd.matrixU() * svd.matrixV().transpose() * h);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -208,8 +269,8 @@ void PairCSPHULSPH::finish()
 void PairCSPHULSPH::write_restart_settings(FILE *fp)
 {
   PairCSPH::write_restart_settings(fp);
-  const double values[4] = {double(update_every), adaptive, eta, hscale};
-  fwrite(values, sizeof(double), 4, fp);
+  const double values[5] = {double(update_every), adaptive, eta, hscale, double(local_frame)};
+  fwrite(values, sizeof(double), 5, fp);
   fwrite(&last_update, sizeof(bigint), 1, fp);
 }
 
@@ -218,15 +279,16 @@ void PairCSPHULSPH::write_restart_settings(FILE *fp)
 void PairCSPHULSPH::read_restart_settings(FILE *fp)
 {
   PairCSPH::read_restart_settings(fp);
-  double values[4] = {0.0, 0.0, 0.0, 1.0};
+  double values[5] = {0.0, 0.0, 0.0, 1.0, 0.0};
   if (comm->me == 0) {
-    utils::sfread(FLERR, values, sizeof(double), 4, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
     utils::sfread(FLERR, &last_update, sizeof(bigint), 1, fp, nullptr, error);
   }
-  MPI_Bcast(values, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
   MPI_Bcast(&last_update, 1, MPI_LMP_BIGINT, 0, world);
   update_every = static_cast<int>(values[0]);
   adaptive = values[1];
   eta = values[2];
   hscale = values[3];
+  local_frame = values[4] != 0.0;
 }

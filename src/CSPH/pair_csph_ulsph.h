@@ -43,8 +43,8 @@ class PairCSPHULSPH : public PairCSPH {
   std::string setting_keywords() const override;
   int weights_per_partner() const override { return eta > 0.0 ? 7 : 3; }
   bool has_history() const override { return true; }
-  void extra_weights(double, int, const CSPH::Vec3 *, const double *, const CSPH::Vec3 *,
-                     double *) override;
+  void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
+                     const CSPH::Vec3 *, double *) override;
   void reference_built() override;
 
  private:
@@ -52,11 +52,13 @@ class PairCSPHULSPH : public PairCSPH {
   double adaptive;       // update when max |f - I| exceeds this, 0: off
   double eta;            // stabilisation parameter, 0: standard updated Lagrangian
   double hscale;         // stabilisation vector h = hscale * support/2 per active direction
+  bool local_frame;      // h in each particle's reference partner frame, turned with F_r
   bigint last_update;    // step of the last reference update
   bigint updates_this_run;
   double largest_increment;    // max |f - I| over all processes at the last step
 
   bool update_due() const;
+  CSPH::Vec3 stabilisation_vector(int, double, int, const int *) const;
   void update_reference();
 };
 

@@ -34,6 +34,14 @@ TEST_F(CSPHErrors, PairStyleArguments)
     expect_error("pair_style csph/tlsph active xx", "invalid active directions xx");
     expect_error("pair_style csph/tlsph bogus 1", "unknown keyword bogus");
     expect_error("pair_style csph/tlsph kernel", "missing value after kernel");
+    expect_error("pair_style csph/tlsph eta 0.3", "unknown keyword eta; expected kernel or active");
+    expect_error("pair_style csph/ulsph eta -0.3", "eta must be >= 0 and finite, got -0.3");
+    expect_error("pair_style csph/ulsph update -1", "update interval must be >= 0");
+    expect_error("pair_style csph/ulsph hscale 0", "hscale must be positive and finite");
+    expect_error("pair_style csph/ulsph hframe body", "unknown hframe body; expected lab or local");
+    expect_error("pair_style csph/ulsph adaptive inf", "Expected floating point parameter instead of 'inf'");
+    expect_error("pair_style csph/ulsph bogus 1",
+                 "expected kernel, active, update, adaptive, eta, hscale or hframe");
 }
 
 TEST_F(CSPHErrors, PairCoeffArguments)

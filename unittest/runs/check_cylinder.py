@@ -41,12 +41,13 @@ def largest_difference(a, b):
 
 
 failures = []
-STYLES = {"tl": "csph/tlsph", "ul": "csph/ulsph update 3", "sul": "csph/ulsph update 3 eta 0.3"}
+STYLES = {"tl": "csph/tlsph", "ul": "csph/ulsph update 3", "sul": "csph/ulsph update 3 eta 0.3",
+          "sul_local": "csph/ulsph update 3 eta 0.3 hframe local"}
 
 
 def check_style(label, style, scratch):
-    """rank counts, restart and rotation for one pair style; the stabilised form is reported
-    for rotation only, as its stabilisation vector h is fixed in the laboratory frame"""
+    """rank counts, restart and rotation for one pair style; rotation of the stabilised form
+    with h fixed in the laboratory frame (the paper's reading) is reported, not required"""
     print(f"--- {label}: pair_style {style}")
     script = os.path.join(folder, "in.cylinder")
     for ranks in (1, 2, 4):
