@@ -16,7 +16,7 @@ endif()
 
 # physics through LAMMPS
 foreach(name tlsph ulsph errors)
-  add_executable(test_csph_${name} physics/test_csph_${name}.cpp)
+  add_executable(test_csph_${name} physics/test_csph_${name}.cpp physics/csph_test_main.cpp)
   target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
   target_include_directories(test_csph_${name} PRIVATE physics)
   csph_add_test(CSPH:physics:${name} test_csph_${name})

@@ -18,6 +18,7 @@
 #include "compute_csph_atom.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
 #include "force.h"
@@ -25,10 +26,12 @@
 #include "pair_csph.h"
 #include "update.h"
 
+#include <cmath>
+
 using namespace LAMMPS_NS;
 using CSPH::Mat3;
 
-static const char *const KEYWORDS = "J, F, stress, vonmises, energy or partners";
+static const char *const KEYWORDS = "J, F, stress, vonmises, energy, partners or nonaffine";
 
 /* ----------------------------------------------------------------------
    compute ID group csph/atom keyword ...
@@ -58,6 +61,9 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       columns += 1;
     } else if (key == "partners") {
       quantities.push_back(PARTNERS);
+      columns += 1;
+    } else if (key == "nonaffine") {
+      quantities.push_back(NONAFFINE);
       columns += 1;
     } else {
       error->all(FLERR, iarg, "Compute csph/atom: unknown keyword {}; expected {}", key, KEYWORDS);
@@ -116,8 +122,35 @@ void ComputeCSPHAtom::fill(int i, double *row) const
       case PARTNERS:
         row[n++] = pair->partner_store()->npartner[i];
         break;
+      case NONAFFINE:
+        row[n++] = nonaffine(i, F);
+        break;
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   zero-energy-mode indicator: rms of the partner offsets that F does not
+   explain, sqrt(sum_k |dx_k - F dX_k|^2 / sum_k |dX_k|^2), dX from x0
+------------------------------------------------------------------------- */
+
+double ComputeCSPHAtom::nonaffine(int i, const Mat3 &F) const
+{
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  const int *index = pair->partner_indices(i);
+  double residual = 0.0, scale = 0.0;
+  for (int k = 0; k < pair->partner_store()->npartner[i]; k++) {
+    const int m = index[k];
+    double initial[3] = {x0[m][0] - x0[i][0], x0[m][1] - x0[i][1], x0[m][2] - x0[i][2]};
+    domain->minimum_image(FLERR, initial);
+    const CSPH::Vec3 dX = pair->active_dims().project(CSPH::Vec3::Map(initial));
+    const CSPH::Vec3 dx =
+        pair->active_dims().project(CSPH::Vec3::Map(x[m]) - CSPH::Vec3::Map(x[i]));
+    residual += (dx - F * dX).squaredNorm();
+    scale += dX.squaredNorm();
+  }
+  return scale > 0.0 ? std::sqrt(residual / scale) : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,6 +22,8 @@ ComputeStyle(csph/atom,ComputeCSPHAtom);
 
 #include "compute.h"
 
+#include "csph_correction.h"
+
 namespace LAMMPS_NS {
 
 class ComputeCSPHAtom : public Compute {
@@ -33,12 +35,13 @@ class ComputeCSPHAtom : public Compute {
   double memory_usage() override;
 
  private:
-  enum Quantity { JACOBIAN, DEFGRAD, STRESS, VONMISES, ENERGY, PARTNERS };
+  enum Quantity { JACOBIAN, DEFGRAD, STRESS, VONMISES, ENERGY, PARTNERS, NONAFFINE };
   std::vector<Quantity> quantities;
   int ncolumns, nmax;
   double **values;
   class PairCSPH *pair;
   void fill(int, double *) const;
+  double nonaffine(int, const CSPH::Mat3 &) const;
 };
 
 }    // namespace LAMMPS_NS

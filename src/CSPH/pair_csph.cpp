@@ -250,8 +250,8 @@ double PairCSPH::init_one(int i, int j)
 void PairCSPH::setup()
 {
   if (!fix_partners->is_built()) {
+    reset_reference();
     build_partners(atom->x0, atom->vfrac);
-    reference_built();
   }
   grow_state();
 }

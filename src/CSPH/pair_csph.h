@@ -93,7 +93,8 @@ class PairCSPH : public Pair {
                              const CSPH::Vec3 *, double *)
   {
   }
-  virtual void reference_built() {}
+  // called before the partners are built in the initial configuration x0
+  virtual void reset_reference() {}
   void build_partners(double **positions, const double *volumes);
   void refresh_partner_indices();
   void grow_state();

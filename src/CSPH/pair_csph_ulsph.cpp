@@ -108,8 +108,8 @@ void PairCSPHULSPH::extra_weights(int j, double support, int n, const int *partn
   const double rcond =
       CSPH::corrected_hessian_weights(kernel, support, active, n, offsets, volumes, hessian.data());
   if (rcond <= 0.0)
-    error->one(FLERR, "{}: the second-moment matrix of a particle's partners is singular",
-               command());
+    error->one(FLERR, "{}: the second-moment matrix of the partners of atom {} is singular",
+               command(), atom->tag[j]);
   const Vec3 h = stabilisation_vector(j, support, n, partners);
   const int stride = weights_per_partner();
   for (int k = 0; k < n; k++) {
@@ -183,7 +183,7 @@ void PairCSPHULSPH::setup()
    the first reference is the configuration x0: F_r = I
 ------------------------------------------------------------------------- */
 
-void PairCSPHULSPH::reference_built()
+void PairCSPHULSPH::reset_reference()
 {
   for (int i = 0; i < atom->nlocal; i++) fix_partners->reset_history(i);
   last_update = update->ntimestep;

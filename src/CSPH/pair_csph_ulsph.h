@@ -45,7 +45,7 @@ class PairCSPHULSPH : public PairCSPH {
   bool has_history() const override { return true; }
   void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
                      const CSPH::Vec3 *, double *) override;
-  void reference_built() override;
+  void reset_reference() override;
 
  private:
   int update_every;      // steps between reference updates, 0: none

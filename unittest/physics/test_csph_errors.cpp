@@ -4,7 +4,6 @@
 #include "csph_test_fixture.h"
 
 #include <cstdio>
-#include <mpi.h>
 
 using namespace CSPHTest;
 
@@ -194,13 +193,4 @@ TEST_F(CSPHErrors, FixAndComputeArguments)
     expect_error("fix dt all csph/dt 0.3 often 2", "unknown keyword often");
     expect_error("fix move all csph/integrate extra", "unexpected argument extra");
     expect_error("compute c all csph/atom J strain", "unknown keyword strain");
-}
-
-int main(int argc, char **argv)
-{
-    MPI_Init(&argc, &argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    const int failures = RUN_ALL_TESTS();
-    MPI_Finalize();
-    return failures;
 }

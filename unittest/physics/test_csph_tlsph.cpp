@@ -7,7 +7,6 @@
 #include "fix.h"
 #include "update.h"
 
-#include <mpi.h>
 
 using namespace CSPHTest;
 
@@ -246,6 +245,26 @@ TEST_F(TLSPH, DataFileKeepsReferenceState)
     }
 }
 
+// the zero-energy-mode indicator vanishes for affine motion and not for a zig-zag field
+TEST_F(TLSPH, NonaffineIndicator)
+{
+    perturbed_body(5, 0.2);
+    const Mat3 A = random_deformation(0.2);
+    set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
+    double **state = peratom("nonaffine");
+    double largest = 0.0;
+    for (int i = 0; i < nlocal(); i++) largest = std::max(largest, state[i][0]);
+    EXPECT_LT(largest, 1.0e-12);
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        const long sign = (std::lround(X[0]) + std::lround(X[1]) + std::lround(X[2])) % 2;
+        return A * X + Vec3(0.01 * (sign ? 1.0 : -1.0), 0.0, 0.0);
+    });
+    state = peratom("nonaffine");
+    double smallest = 1.0;
+    for (int i = 0; i < nlocal(); i++) smallest = std::min(smallest, state[i][0]);
+    EXPECT_GT(smallest, 1.0e-3);
+}
+
 // a Dirichlet particle held by fix setforce + zero velocity moves exactly like one left out
 // of the integrated group; held (inactive) directions of a 1-D body stay at rest
 TEST_F(TLSPH, DirichletParticlesAndHeldDirections)
@@ -313,13 +332,4 @@ TEST_F(TLSPH, ChangedSettingsRebuildPartners)
     command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0");
     state = peratom("partners");
     EXPECT_EQ(state[0][0], before);
-}
-
-int main(int argc, char **argv)
-{
-    MPI_Init(&argc, &argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    const int failures = RUN_ALL_TESTS();
-    MPI_Finalize();
-    return failures;
 }

@@ -5,7 +5,6 @@
 
 #include "csph_test_fixture.h"
 
-#include <mpi.h>
 
 using namespace CSPHTest;
 
@@ -162,13 +161,4 @@ TEST_F(ULSPH, ZigZagModeStiffness)
             }
         }
     }
-}
-
-int main(int argc, char **argv)
-{
-    MPI_Init(&argc, &argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    const int failures = RUN_ALL_TESTS();
-    MPI_Finalize();
-    return failures;
 }
