@@ -174,6 +174,20 @@ TEST_F(CSPHErrors, IllConditionedAndLargeStepWarnings)
     EXPECT_NE(text.find("exceeds the wave crossing time"), std::string::npos) << text;
 }
 
+TEST_F(CSPHErrors, SmallPeriodicBoxAndLateAtoms)
+{
+    commands({"units si", "atom_style csph", "boundary p f f", "lattice sc 1.0",
+              "region box block 0 3 -1 4 -1 4 units box", "create_box 1 box",
+              "region body block 0 3 -0.5 3.5 -0.5 3.5 units box", "create_atoms 1 region body",
+              "set group all volume 1.0", "set group all mass 1000.0", "pair_style csph/tlsph",
+              GOOD_COEFF});
+    expect_error("run 0", "periodic box length 3 in x must exceed twice the largest support");
+    command("clear");
+    body();
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "run 0 post no", "create_atoms 1 single 1.5 1.5 8.0 units box"});
+    expect_error("run 0", "has no reference partners: atoms created after the first run");
+}
+
 TEST_F(CSPHErrors, InvertedParticle)
 {
     body();
