@@ -229,6 +229,13 @@ void PairCSPH::init_style()
 
 /* ---------------------------------------------------------------------- */
 
+double PairCSPH::particle_support(int j) const
+{
+  return support_radius[atom->type[j]];
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairCSPH::largest_support() const
 {
   double largest = 0.0;
@@ -266,7 +273,7 @@ int PairCSPH::find_partners(int j, double **x0, const CSPH::CellList &cells,
                             std::vector<int> &found, std::vector<Vec3> &offsets) const
 {
   const tagint *tag = atom->tag;
-  const double support = support_radius[atom->type[j]];
+  const double support = particle_support(j);
   std::vector<int> near;
   cells.near({x0[j][0], x0[j][1], x0[j][2]}, near);
   std::vector<std::pair<tagint, int>> inside;
@@ -318,7 +325,9 @@ void PairCSPH::build_partners(double **positions, const double *volumes)
   for (int i = 0; i < nall; i++)
     for (int d = 0; d < 3; d++) reference[i][d] = positions[i][d];
   const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
-  const CSPH::CellList cells(reference, largest_support(), periodic, domain->boxlo, domain->boxhi);
+  double bin = largest_support();
+  for (int j = 0; j < nlocal; j++) bin = std::max(bin, particle_support(j));
+  const CSPH::CellList cells(reference, bin, periodic, domain->boxlo, domain->boxhi);
 
   std::vector<int> count(nlocal), partners;
   std::vector<Vec3> offsets;
@@ -356,7 +365,7 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
                                 const double *all_volumes)
 {
   const tagint *tag = atom->tag;
-  const double support = support_radius[atom->type[j]];
+  const double support = particle_support(j);
   if (n == 0)
     error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(), tag[j],
                support);

@@ -95,6 +95,8 @@ class PairCSPH : public Pair {
   }
   // called before the partners are built in the initial configuration x0
   virtual void reset_reference() {}
+  // support radius of owned atom j when its partners are built
+  virtual double particle_support(int j) const;
   void build_partners(double **positions, const double *volumes);
   void refresh_partner_indices();
   void grow_state();

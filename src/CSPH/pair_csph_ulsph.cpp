@@ -39,7 +39,7 @@ using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
     PairCSPH(lmp), update_every(20), adaptive(0.0), eta(0.0), hscale(1.0), local_frame(false),
-    last_update(0), updates_this_run(0), largest_increment(0.0)
+    scale_support(false), last_update(0), updates_this_run(0), largest_increment(0.0)
 {
   comm_forward = 9;
   comm_reverse = 9;
@@ -54,6 +54,7 @@ void PairCSPHULSPH::settings(int narg, char **arg)
   eta = 0.0;
   hscale = 1.0;
   local_frame = false;
+  scale_support = false;
   PairCSPH::settings(narg, arg);
 }
 
@@ -76,6 +77,10 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
     local_frame = value == "local";
     return true;
   }
+  if (key == "scale_support") {
+    scale_support = utils::logical(FLERR, value, false, lmp) != 0;
+    return true;
+  }
   double *target = nullptr;
   if (key == "adaptive") target = &adaptive;
   if (key == "eta") target = &eta;
@@ -93,7 +98,7 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
 
 std::string PairCSPHULSPH::setting_keywords() const
 {
-  return "kernel, active, update, adaptive, eta, hscale or hframe";
+  return "kernel, active, update, adaptive, eta, hscale, hframe or scale_support";
 }
 
 /* ----------------------------------------------------------------------
@@ -169,6 +174,20 @@ Vec3 PairCSPHULSPH::stabilisation_vector(int j, double support, int n, const int
   const Mat3 history = Eigen::Map<const RowMajor3>(fix_partners->history[j]);
   const Eigen::JacobiSVD<Mat3> svd(history, Eigen::ComputeFullU | Eigen::ComputeFullV);
   return length * (svd.matrixU() * svd.matrixV().transpose() * h);
+}
+
+/* ----------------------------------------------------------------------
+   with scale_support, the support follows the particle's volume change, so
+   that a compressed or stretched region keeps its ratio of support to
+   spacing, on which the stabilisation strongly depends
+------------------------------------------------------------------------- */
+
+double PairCSPHULSPH::particle_support(int j) const
+{
+  const double support = PairCSPH::particle_support(j);
+  if (!scale_support) return support;
+  const double J = Eigen::Map<const RowMajor3>(fix_partners->history[j]).determinant();
+  return support * std::pow(J, 1.0 / active.count());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -269,8 +288,9 @@ void PairCSPHULSPH::finish()
 void PairCSPHULSPH::write_restart_settings(FILE *fp)
 {
   PairCSPH::write_restart_settings(fp);
-  const double values[5] = {double(update_every), adaptive, eta, hscale, double(local_frame)};
-  fwrite(values, sizeof(double), 5, fp);
+  const double values[6] = {double(update_every), adaptive, eta, hscale, double(local_frame),
+                            double(scale_support)};
+  fwrite(values, sizeof(double), 6, fp);
   fwrite(&last_update, sizeof(bigint), 1, fp);
 }
 
@@ -279,16 +299,17 @@ void PairCSPHULSPH::write_restart_settings(FILE *fp)
 void PairCSPHULSPH::read_restart_settings(FILE *fp)
 {
   PairCSPH::read_restart_settings(fp);
-  double values[5] = {0.0, 0.0, 0.0, 1.0, 0.0};
+  double values[6] = {0.0, 0.0, 0.0, 1.0, 0.0, 0.0};
   if (comm->me == 0) {
-    utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), 6, fp, nullptr, error);
     utils::sfread(FLERR, &last_update, sizeof(bigint), 1, fp, nullptr, error);
   }
-  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
   MPI_Bcast(&last_update, 1, MPI_LMP_BIGINT, 0, world);
   update_every = static_cast<int>(values[0]);
   adaptive = values[1];
   eta = values[2];
   hscale = values[3];
   local_frame = values[4] != 0.0;
+  scale_support = values[5] != 0.0;
 }

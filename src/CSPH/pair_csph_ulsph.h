@@ -46,6 +46,7 @@ class PairCSPHULSPH : public PairCSPH {
   void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
                      const CSPH::Vec3 *, double *) override;
   void reset_reference() override;
+  double particle_support(int) const override;
 
  private:
   int update_every;      // steps between reference updates, 0: none
@@ -53,6 +54,7 @@ class PairCSPHULSPH : public PairCSPH {
   double eta;            // stabilisation parameter, 0: standard updated Lagrangian
   double hscale;         // stabilisation vector h = hscale * support/2 per active direction
   bool local_frame;      // h in each particle's reference partner frame, turned with F_r
+  bool scale_support;    // support radius scaled with J(F_r)^(1/d) at updates
   bigint last_update;    // step of the last reference update
   bigint updates_this_run;
   double largest_increment;    // max |f - I| over all processes at the last step

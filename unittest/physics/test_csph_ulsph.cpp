@@ -98,6 +98,24 @@ TEST_F(ULSPH, UpdateRebuildsPartnersInCurrentConfiguration)
     EXPECT_NEAR(state[centre][9], 1.5, 1.0e-12);
 }
 
+// scale_support shrinks the support of a compressed particle with J^(1/3) at an update
+TEST_F(ULSPH, ScaledSupportFollowsCompression)
+{
+    for (const auto &[style, expected] :
+         {std::make_pair("csph/ulsph adaptive 1e-9", 44.0),
+          std::make_pair("csph/ulsph adaptive 1e-9 scale_support yes", 36.0)}) {
+        command("clear");
+        make_block(9, 7, 7, 0.0);
+        commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
+        const int centre = lmp->atom->map(1 + 3 + 7 * 3 + 49 * 4);
+        Mat3 A  = Mat3::Identity();
+        A(0, 0) = 0.7;
+        set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
+        peratom("F J partners");                                    // flags the update
+        EXPECT_EQ(peratom("F J partners")[centre][10], expected) << style;    // performs it
+    }
+}
+
 // between updates the forces are minus the gradient of sum_j V0_j psi(f_j F_r,j)
 TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 {
