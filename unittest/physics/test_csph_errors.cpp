@@ -40,7 +40,7 @@ TEST_F(CSPHErrors, PairStyleArguments)
     expect_error("pair_style csph/ulsph hframe body", "unknown hframe body; expected lab or local");
     expect_error("pair_style csph/ulsph adaptive inf", "Expected floating point parameter instead of 'inf'");
     expect_error("pair_style csph/ulsph bogus 1",
-                 "expected kernel, active, update, adaptive, eta, hscale or hframe");
+                 "expected kernel, active, update, adaptive, eta, hscale, hframe or scale_support");
 }
 
 TEST_F(CSPHErrors, PairCoeffArguments)
