@@ -6,6 +6,8 @@
 
 #include "csph_correction.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <random>
 #include <string>
@@ -113,6 +115,28 @@ inline std::vector<Site> sites(int dim)
   else
     s.push_back({"face", 0, y, z});
   return s;
+}
+
+inline Mat3 random_matrix(std::mt19937 &gen)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Mat3 A;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) A(a, b) = u(gen);
+  return A;
+}
+
+inline Vec3 random_vector(std::mt19937 &gen)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return Vec3(u(gen), u(gen), u(gen));
+}
+
+inline Mat3 random_rotation(std::mt19937 &gen)
+{
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Quaterniond q(n(gen), n(gen), n(gen), n(gen));
+  return q.normalized().toRotationMatrix();
 }
 
 }    // namespace CSPHTestCloud

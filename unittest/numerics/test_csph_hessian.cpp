@@ -93,28 +93,6 @@ double weight_scale(const HessianWeights &w)
   return s;
 }
 
-Mat3 random_matrix(std::mt19937 &gen)
-{
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Mat3 A;
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) A(a, b) = u(gen);
-  return A;
-}
-
-Vec3 random_vector(std::mt19937 &gen)
-{
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  return Vec3(u(gen), u(gen), u(gen));
-}
-
-Mat3 random_rotation(std::mt19937 &gen)
-{
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(gen), n(gen), n(gen), n(gen));
-  return q.normalized().toRotationMatrix();
-}
-
 class HessianTest : public ::testing::TestWithParam<std::tuple<KernelType, int>> {
  protected:
   KernelType type() const { return std::get<0>(GetParam()); }
