@@ -95,8 +95,7 @@ void ComputeCSPHAtom::init()
 
 void ComputeCSPHAtom::fill(int i, double *row) const
 {
-  const Mat3 F =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(pair->deformation_gradient(i));
+  const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
   const CSPH::Material &law = pair->material(atom->type[i]);
   int n = 0;
   for (const auto quantity : quantities) {
@@ -123,7 +122,7 @@ void ComputeCSPHAtom::fill(int i, double *row) const
         row[n++] = pair->partner_store()->npartner[i];
         break;
       case NONAFFINE:
-        row[n++] = nonaffine(i, F);
+        row[n++] = nonaffine(i);
         break;
     }
   }
@@ -134,8 +133,9 @@ void ComputeCSPHAtom::fill(int i, double *row) const
    explain, sqrt(sum_k |dx_k - F dX_k|^2 / sum_k |dX_k|^2), dX from x0
 ------------------------------------------------------------------------- */
 
-double ComputeCSPHAtom::nonaffine(int i, const Mat3 &F) const
+double ComputeCSPHAtom::nonaffine(int i) const
 {
+  const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
   double **x = atom->x;
   double **x0 = atom->x0;
   const int *index = pair->partner_indices(i);

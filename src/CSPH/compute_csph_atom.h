@@ -22,8 +22,6 @@ ComputeStyle(csph/atom,ComputeCSPHAtom);
 
 #include "compute.h"
 
-#include "csph_correction.h"
-
 namespace LAMMPS_NS {
 
 class ComputeCSPHAtom : public Compute {
@@ -41,7 +39,7 @@ class ComputeCSPHAtom : public Compute {
   double **values;
   class PairCSPH *pair;
   void fill(int, double *) const;
-  double nonaffine(int, const CSPH::Mat3 &) const;
+  double nonaffine(int) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -31,7 +31,7 @@ using namespace LAMMPS_NS;
 using CSPH::Mat3;
 using CSPH::Vec3;
 
-using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+using CSPH::RowMajor3;
 using MapRow = Eigen::Map<RowMajor3>;
 using ConstMapRow = Eigen::Map<const RowMajor3>;
 

@@ -33,7 +33,7 @@ using namespace LAMMPS_NS;
 using CSPH::Mat3;
 using CSPH::Vec3;
 
-using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+using CSPH::RowMajor3;
 
 /* ---------------------------------------------------------------------- */
 
