@@ -31,6 +31,8 @@ set(BUILD_MPI ON CACHE BOOL "")
 set(BUILD_OMP OFF CACHE BOOL "")
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
 set(DOWNLOAD_EIGEN3 OFF CACHE BOOL "")
+# MACHDYN (smd/tlsph) is the peer code the benchmark suite runs beside CSPH (bench/).
+set(PKG_MACHDYN ON CACHE BOOL "")
 option(CSPH_ENABLE_TESTING "build the CSPH tests (LAMMPS's harness and our own)" ON)
 if(CSPH_ENABLE_TESTING)
   set(ENABLE_TESTING ON CACHE BOOL "" FORCE)

@@ -10,6 +10,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <cmath>
+
 namespace CSPH {
 
 using Vec3 = Eigen::Vector3d;
@@ -45,11 +48,17 @@ inline Vec3 kernel_gradient(const Kernel &kernel, const Vec3 &d, double support)
   return (-kernel.deriv(r, support) / r) * d;
 }
 
-// reciprocal condition number (smallest over largest singular value)
+// Reciprocal condition number in the Frobenius norm, 3 / (|m| |m^-1|): 1 for a multiple of the
+// identity, between 1/kappa_2 and 3/kappa_2 otherwise, and like 1/kappa_2 invariant to
+// rotations and to the scale of m, at a fraction of the cost of an SVD. m^-1 comes from a
+// pivoted LU factorisation, which is backward stable: a cofactor inverse of a nearly singular
+// m can have a small norm. 0 if m is singular or not finite.
 inline double reciprocal_condition(const Mat3 &m)
 {
-  const Vec3 s = Eigen::JacobiSVD<Mat3>(m).singularValues();
-  return s[0] > 0.0 ? s[2] / s[0] : 0.0;
+  const double size = m.norm();
+  if (!(size > 0.0) || !std::isfinite(size)) return 0.0;
+  const double rcond = 3.0 / (size * Eigen::PartialPivLU<Mat3>(m).inverse().norm());
+  return std::isfinite(rcond) ? std::min(rcond, 1.0) : 0.0;
 }
 
 // Bonet-Kulasegaram corrected gradient at particle j with partners k != j:
@@ -63,9 +72,10 @@ inline double corrected_gradient_weights(const Kernel &kernel, double support,
                                          const ActiveDims &active, int npartner,
                                          const Vec3 *offsets, const double *volumes, Vec3 *weights)
 {
+  const Kernel at = kernel.at_support(support);
   Mat3 moment = Mat3::Zero();
   for (int k = 0; k < npartner; ++k) {
-    weights[k] = volumes[k] * kernel_gradient(kernel, offsets[k], support);
+    weights[k] = volumes[k] * kernel_gradient(at, offsets[k], support);
     moment.noalias() += weights[k] * offsets[k].transpose();
   }
   // the held block gets the rms singular value of the active one: it then changes neither

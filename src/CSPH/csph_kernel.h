@@ -22,6 +22,17 @@ class Kernel {
   {
   }
 
+  // a copy that evaluates support R without computing its powers again: the weights of one
+  // particle evaluate the kernel at one support for all partners, and std::pow would cost
+  // more than the kernel itself; results are identical
+  Kernel at_support(double R) const
+  {
+    Kernel fixed = *this;
+    fixed.fixed_support = R;
+    for (int order = 0; order < 3; order++) fixed.fixed_scale[order] = scale(R, order);
+    return fixed;
+  }
+
   KernelType type() const { return kind; }
   int dimension() const { return dim; }
 
@@ -34,8 +45,14 @@ class Kernel {
   KernelType kind;
   int dim;
   double norm;    // normalisation constant for R = 1
+  double fixed_support = -1.0;
+  double fixed_scale[3] = {0.0, 0.0, 0.0};
 
-  double scale(double R, int order) const { return norm / std::pow(R, dim + order); }
+  double scale(double R, int order) const
+  {
+    if (R == fixed_support) return fixed_scale[order];
+    return norm / std::pow(R, dim + order);
+  }
 
   // Shape functions of q = r/R on [0,1). The cubic B-spline is written with q_s = 2q, i.e. in
   // Monaghan's form with smoothing length h = R/2.

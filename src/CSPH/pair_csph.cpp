@@ -27,6 +27,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -264,77 +265,100 @@ void PairCSPH::setup()
 }
 
 /* ----------------------------------------------------------------------
-   partners of owned atom j: other atoms within its support radius in the
-   reference configuration (positions, minimum image), in ascending ID order so
-   that every sum is independent of how atoms are spread over processes
+   partners of owned atom j among its candidates (local or ghost indices):
+   other atoms within its support radius in the configuration positions, in
+   ascending ID order so that every sum is independent of how atoms are spread
+   over processes. Reference positions x0 of ghosts are not shifted across
+   periodic boundaries (minimum_image); current ones are.
 ------------------------------------------------------------------------- */
 
-int PairCSPH::find_partners(int j, double **x0, const CSPH::CellList &cells,
-                            std::vector<int> &found, std::vector<Vec3> &offsets) const
+int PairCSPH::find_partners(int j, double **positions, const int *candidates, int ncandidate,
+                            bool minimum_image, std::vector<int> &found,
+                            std::vector<Vec3> &offsets)
 {
   const tagint *tag = atom->tag;
   const double support = particle_support(j);
-  std::vector<int> near;
-  cells.near({x0[j][0], x0[j][1], x0[j][2]}, near);
-  std::vector<std::pair<tagint, int>> inside;
-  for (const int k : near) {
+  const bool held_directions = active.count() < 3;
+  inside_scratch.clear();
+  for (int c = 0; c < ncandidate; c++) {
+    const int k = candidates[c];
     if (tag[k] == tag[j]) continue;
-    double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
-    domain->minimum_image(FLERR, delta);
+    double delta[3] = {positions[k][0] - positions[j][0], positions[k][1] - positions[j][1],
+                       positions[k][2] - positions[j][2]};
+    if (minimum_image) domain->minimum_image(FLERR, delta);
     const Vec3 offset(delta[0], delta[1], delta[2]);
     const Vec3 in_plane = active.project(offset);
     // lattice neighbours exactly at the support radius carry no kernel weight but would enter
     // the unweighted moment of the Hessian correction depending on round-off: leave them out
     if (in_plane.norm() >= support * (1.0 - SUPPORT_TIE)) continue;
-    if ((offset - in_plane).norm() > 1.0e-8 * support)
+    if (held_directions && (offset - in_plane).norm() > 1.0e-8 * support)
       error->one(FLERR,
                  "{}: atoms {} and {} are offset by {} in a held direction: with the "
                  "active keyword the body must be a single line or layer of particles",
                  command(), tag[j], tag[k], (offset - in_plane).norm());
-    inside.emplace_back(tag[k], k);
+    inside_scratch.push_back({tag[k], k, in_plane});
   }
-  // ghost images of one atom share its ID: keep one
-  std::sort(inside.begin(), inside.end());
-  inside.erase(std::unique(inside.begin(), inside.end(),
-                           [](const auto &a, const auto &b) {
-                             return a.first == b.first;
-                           }),
-               inside.end());
-  for (const auto &entry : inside) {
-    const int k = entry.second;
-    double delta[3] = {x0[k][0] - x0[j][0], x0[k][1] - x0[j][1], x0[k][2] - x0[j][2]};
-    domain->minimum_image(FLERR, delta);
-    found.push_back(k);
-    offsets.push_back(active.project(Vec3(delta[0], delta[1], delta[2])));
+  // ghost images of one atom share its ID: keep the one with the lowest index
+  const auto by_id = [](const Candidate &a, const Candidate &b) {
+    return a.id < b.id || (a.id == b.id && a.index < b.index);
+  };
+  std::sort(inside_scratch.begin(), inside_scratch.end(), by_id);
+  int count = 0;
+  for (size_t c = 0; c < inside_scratch.size(); c++) {
+    if (c > 0 && inside_scratch[c].id == inside_scratch[c - 1].id) continue;
+    found.push_back(inside_scratch[c].index);
+    offsets.push_back(inside_scratch[c].offset);
+    count++;
   }
-  return (int) inside.size();
+  return count;
 }
 
 /* ----------------------------------------------------------------------
-   partners and weights in the reference configuration given by positions
-   and volumes of owned and ghost atoms (x0 and vfrac at the first run)
+   partners and weights of all owned atoms in the configuration positions with
+   the given per-atom volumes (owned and ghost). Candidates come from the
+   neighbor list when one is given (current positions, cutoff >= support),
+   else from bins over positions.
 ------------------------------------------------------------------------- */
 
-void PairCSPH::build_partners(double **positions, const double *volumes)
+void PairCSPH::build_partners(double **positions, const double *volumes,
+                              const NeighList *current)
 {
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const tagint *tag = atom->tag;
-
-  std::vector<std::array<double, 3>> reference(nall);
-  for (int i = 0; i < nall; i++)
-    for (int d = 0; d < 3; d++) reference[i][d] = positions[i][d];
-  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
-  double bin = largest_support();
-  for (int j = 0; j < nlocal; j++) bin = std::max(bin, particle_support(j));
-  const CSPH::CellList cells(reference, bin, periodic, domain->boxlo, domain->boxhi);
 
   std::vector<int> count(nlocal), partners;
   std::vector<Vec3> offsets;
+  // the largest partner count so far saves most reallocations
+  partners.reserve(maxindex);
+  offsets.reserve(maxindex);
   int mymax = 0;
-  for (int j = 0; j < nlocal; j++) {
-    count[j] = find_partners(j, positions, cells, partners, offsets);
-    mymax = std::max(mymax, count[j]);
+  if (current) {
+    std::vector<int> candidates;
+    for (int j = 0; j < nlocal; j++) {
+      const int *row = current->firstneigh[j];
+      candidates.resize(current->numneigh[j]);
+      for (int c = 0; c < current->numneigh[j]; c++) candidates[c] = row[c] & NEIGHMASK;
+      count[j] = find_partners(j, positions, candidates.data(), int(candidates.size()), false,
+                               partners, offsets);
+      mymax = std::max(mymax, count[j]);
+    }
+  } else {
+    const int nall = nlocal + atom->nghost;
+    std::vector<std::array<double, 3>> points(nall);
+    for (int i = 0; i < nall; i++)
+      for (int d = 0; d < 3; d++) points[i][d] = positions[i][d];
+    const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
+                              domain->zperiodic != 0};
+    double bin = largest_support();
+    for (int j = 0; j < nlocal; j++) bin = std::max(bin, particle_support(j));
+    const CSPH::CellList cells(points, bin, periodic, domain->boxlo, domain->boxhi);
+    std::vector<int> near;
+    for (int j = 0; j < nlocal; j++) {
+      cells.near(points[j], near);
+      count[j] =
+          find_partners(j, positions, near.data(), int(near.size()), true, partners, offsets);
+      mymax = std::max(mymax, count[j]);
+    }
   }
   int maxpartner = 0;
   MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
@@ -369,11 +393,13 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
   if (n == 0)
     error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(), tag[j],
                support);
-  std::vector<double> volumes(n);
-  std::vector<Vec3> weights(n);
+  volume_scratch.resize(n);
+  weight_scratch.resize(n);
+  double *volumes = volume_scratch.data();
+  Vec3 *weights = weight_scratch.data();
   for (int k = 0; k < n; k++) volumes[k] = all_volumes[partners[k]];
-  const double rcond = CSPH::corrected_gradient_weights(kernel, support, active, n, offsets,
-                                                        volumes.data(), weights.data());
+  const double rcond =
+      CSPH::corrected_gradient_weights(kernel, support, active, n, offsets, volumes, weights);
   if (rcond < RCOND_MIN)
     error->one(FLERR,
                "{}: gradient correction matrix of atom {} is singular (reciprocal "
@@ -389,7 +415,7 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
     for (int d = 0; d < 3; d++) row[stride * k + d] = weights[k][d];
   }
   if (stride > 3)
-    extra_weights(j, support, n, partners, offsets, volumes.data(), weights.data(), row);
+    extra_weights(j, support, n, partners, offsets, volumes, weights, row);
   return rcond;
 }
 

@@ -16,11 +16,11 @@
 
 #include "pair.h"
 
+#include "csph_correction.h"
 #include "csph_material.h"
 
-namespace CSPH {
-class CellList;
-}
+#include <utility>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -97,7 +97,8 @@ class PairCSPH : public Pair {
   virtual void reset_reference() {}
   // support radius of owned atom j when its partners are built
   virtual double particle_support(int j) const;
-  void build_partners(double **positions, const double *volumes);
+  void build_partners(double **positions, const double *volumes,
+                      const class NeighList *current = nullptr);
   void refresh_partner_indices();
   void grow_state();
   enum CommStage { COMM_GRADIENT, COMM_VOLUME };
@@ -112,8 +113,17 @@ class PairCSPH : public Pair {
   double largest_support() const;
   double store_partners(int, int, const int *, const CSPH::Vec3 *, const double *);
   void warn_ill_conditioned(int, double, tagint) const;
-  int find_partners(int, double **, const CSPH::CellList &, std::vector<int> &,
-                    std::vector<CSPH::Vec3> &) const;
+  int find_partners(int, double **, const int *, int, bool, std::vector<int> &,
+                    std::vector<CSPH::Vec3> &);
+  // per-atom scratch of the partner build, kept to avoid allocations per atom
+  struct Candidate {
+    tagint id;
+    int index;
+    CSPH::Vec3 offset;
+  };
+  std::vector<Candidate> inside_scratch;
+  std::vector<double> volume_scratch;
+  std::vector<CSPH::Vec3> weight_scratch;
 };
 
 }    // namespace LAMMPS_NS

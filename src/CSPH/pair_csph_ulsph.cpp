@@ -23,6 +23,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 
@@ -109,16 +110,17 @@ void PairCSPHULSPH::extra_weights(int j, double support, int n, const int *partn
                                   const Vec3 *offsets, const double *volumes, const Vec3 *gradient,
                                   double *row)
 {
-  std::vector<Mat3> hessian(n);
+  const Vec3 h = stabilisation_vector(j, support, n, partners);
+  hessian_scratch.resize(n);
+  Vec3 *hessian_h = hessian_scratch.data();
   const double rcond =
-      CSPH::corrected_hessian_weights(kernel, support, active, n, offsets, volumes, hessian.data());
+      CSPH::corrected_hessian_times(kernel, support, active, n, offsets, volumes, h, hessian_h);
   if (rcond <= 0.0)
     error->one(FLERR, "{}: the second-moment matrix of the partners of atom {} is singular",
                command(), atom->tag[j]);
-  const Vec3 h = stabilisation_vector(j, support, n, partners);
   const int stride = weights_per_partner();
   for (int k = 0; k < n; k++) {
-    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(gradient[k], hessian[k], h, eta);
+    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(gradient[k], hessian_h[k], h, eta);
     for (int d = 0; d < 3; d++) row[stride * k + 3 + d] = sw.w[d];
     row[stride * k + 6] = sw.s;
   }
@@ -190,6 +192,26 @@ double PairCSPHULSPH::particle_support(int j) const
   return support * std::pow(J, 1.0 / active.count());
 }
 
+/* ----------------------------------------------------------------------
+   partners at updates come from a full neighbor list of the current
+   configuration, whose cutoff covers the support radius of every type; a
+   support scaled with J may outgrow it, so that case bins the atoms instead.
+   Without updates no list is built.
+------------------------------------------------------------------------- */
+
+bool PairCSPHULSPH::updates_from_neighbor_list() const
+{
+  return (update_every > 0 || adaptive > 0.0) && !scale_support;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::init_style()
+{
+  PairCSPH::init_style();
+  if (updates_from_neighbor_list()) neighbor->add_request(this, NeighConst::REQ_FULL);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairCSPHULSPH::setup()
@@ -244,7 +266,7 @@ void PairCSPHULSPH::update_reference()
   }
   comm_stage = COMM_VOLUME;
   comm->forward_comm(this, 1);
-  build_partners(atom->x, volume_at_update);
+  build_partners(atom->x, volume_at_update, updates_from_neighbor_list() ? list : nullptr);
   refresh_partner_indices();
   last_update = update->ntimestep;
   largest_increment = 0.0;

@@ -32,6 +32,7 @@ class PairCSPHULSPH : public PairCSPH {
  public:
   PairCSPHULSPH(class LAMMPS *);
   void settings(int, char **) override;
+  void init_style() override;
   void compute(int, int) override;
   void setup() override;
   void finish() override;
@@ -58,7 +59,9 @@ class PairCSPHULSPH : public PairCSPH {
   bigint last_update;    // step of the last reference update
   bigint updates_this_run;
   double largest_increment;    // max |f - I| over all processes at the last step
+  std::vector<CSPH::Vec3> hessian_scratch;
 
+  bool updates_from_neighbor_list() const;
   bool update_due() const;
   CSPH::Vec3 stabilisation_vector(int, double, int, const int *) const;
   void update_reference();

@@ -592,16 +592,16 @@ TEST(StabilisedWeights, AreGradientPlusEtaHessianTimesH)
     Mat3 H = random_matrix(gen);
     H = (H + H.transpose()).eval();
     const double eta = 0.1 * s;
-    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g, H, h, eta);
+    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g, H * h, h, eta);
     EXPECT_LT((sw.w - (g + eta * H * h)).norm(), 1e-14 * (1 + g.norm() + H.norm() * h.norm()));
     EXPECT_NEAR(sw.s, g.dot(h), 1e-15 * (1 + g.norm() * h.norm()));
   }
   const Vec3 g(0.3, -1.0, 2.0);
-  const CSPH::StabilisedWeights zero = CSPH::stabilised_weights(g, Mat3::Identity(), Vec3(1, 1, 1), 0.0);
+  const CSPH::StabilisedWeights zero = CSPH::stabilised_weights(g, Vec3(1, 1, 1), Vec3(1, 1, 1), 0.0);
   EXPECT_EQ(zero.w, g);
   // the components: w = g + eta H h with H = diag(1, 2, 3), h = (1, 0, -1), eta = 0.5
   const Mat3 D = Vec3(1.0, 2.0, 3.0).asDiagonal();
-  const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g, D, Vec3(1, 0, -1), 0.5);
+  const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g, D * Vec3(1, 0, -1), Vec3(1, 0, -1), 0.5);
   EXPECT_NEAR(sw.w[0], 0.3 + 0.5, 1e-15);
   EXPECT_NEAR(sw.w[1], -1.0, 1e-15);
   EXPECT_NEAR(sw.w[2], 2.0 - 1.5, 1e-15);
@@ -646,7 +646,7 @@ TEST_P(HessianTest, StabilisedGradientOfLinearFieldIsExact)
     double hess_scale = 0.0;
     for (int n = 0; n < g.nb.size(); ++n) {
       const int l = g.nb.index[n];
-      const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g.G[n], H.H[n], h, ETA);
+      const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g.G[n], H.H[n] * h, h, ETA);
       one_hop += (u(l) - u(j)) * sw.w.transpose();
       one_hop_abs += u(l) * sw.w.transpose();
       w_self -= sw.w;
@@ -698,7 +698,7 @@ TEST(StabilisedGradient, ZigZagModeIsSeenOnlyByTheHessianTerm)
       double hess_term = 0.0, stabilised = 0.0;
       for (int n = 0; n < g.nb.size(); ++n) {
         const int l = g.nb.index[n];
-        const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g.G[n], H.H[n], hv, eta);
+        const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g.G[n], H.H[n] * hv, hv, eta);
         hess_term += eta * (u(l) - u(j)) * (H.H[n] * hv)[0];
         stabilised += (u(l) - u(j)) * sw.w[0] - eta * sw.s * (standard_gradient(l) - standard);
       }
@@ -712,4 +712,21 @@ TEST(StabilisedGradient, ZigZagModeIsSeenOnlyByTheHessianTerm)
       }
     }
   }
+}
+
+TEST(KernelHessian, TimesVectorEqualsMatrixTimesVector)
+{
+  // the matrix-free product used by the stabilised weights is the kernel Hessian applied to h
+  std::mt19937 gen(11);
+  for (const KernelType type : {KernelType::CUBIC_SPLINE, KernelType::WENDLAND_C2})
+    for (int dim = 1; dim <= 3; ++dim) {
+      const Kernel k(type, dim);
+      for (int s = 0; s < 50; ++s) {
+        const Vec3 d = 0.6 * random_vector(gen), h = random_vector(gen);
+        const Vec3 expected = CSPH::kernel_hessian(k, d, 1.3) * h;
+        EXPECT_LT((CSPH::kernel_hessian_times(k, d, 1.3, h) - expected).norm(),
+                  1e-12 * (1.0 + expected.norm()));
+      }
+      EXPECT_EQ(CSPH::kernel_hessian_times(k, Vec3::Zero(), 1.3, Vec3(1, 2, 3)), Vec3::Zero());
+    }
 }

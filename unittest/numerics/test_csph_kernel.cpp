@@ -205,3 +205,21 @@ TEST(CubicSplineJoint, ContinuousAtHalfSupport)
     EXPECT_NEAR(k.value(rj, R), 0.25 * w0, 1e-12 * w0);
   }
 }
+
+TEST(Kernel, AtSupportIsIdenticalAndOnlyForItsSupport)
+{
+  // the copy with precomputed powers of R must give bit-identical values at its support and
+  // still evaluate any other support correctly
+  for (const KernelType type : {KernelType::CUBIC_SPLINE, KernelType::WENDLAND_C2})
+    for (int dim = 1; dim <= 3; ++dim) {
+      const Kernel k(type, dim);
+      const double R = 1.7;
+      const Kernel at = k.at_support(R);
+      for (double r = 0.0; r < 1.1 * R; r += 0.013 * R) {
+        EXPECT_EQ(at.value(r, R), k.value(r, R));
+        EXPECT_EQ(at.deriv(r, R), k.deriv(r, R));
+        EXPECT_EQ(at.deriv2(r, R), k.deriv2(r, R));
+        EXPECT_EQ(at.deriv(r, 2.3), k.deriv(r, 2.3));
+      }
+    }
+}
