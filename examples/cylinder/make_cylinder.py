@@ -1,28 +1,17 @@
 #!/usr/bin/python3
-"""Writes a LAMMPS data file (atom style csph) of the bending cylinder of Vidal, Bonet & Huerta
-(2007): radius 0.32 m, length 3.24 m along z, simple cubic lattice of spacing h (default 0.081 m,
-1845 particles), volume h^3, density 1000 kg/m^3 (our assumption; the paper gives none).
+"""Writes a LAMMPS data file of the bending cylinder of Vidal, Bonet & Huerta (2007): radius
+0.32 m, length 3.24 m along z, simple cubic lattice of spacing h (default 0.081 m, 1845
+particles), volume h^3, density 1000 kg/m^3 (our assumption; the paper gives none).
 Types: 1 body, 2 base layer (Z = 0, held fixed), 3 top-centre particle (the tip).
 --rotate A B turns the whole body by A degrees about z and then B degrees about x (reference and
-current positions alike), for frame-invariance checks.
-Usage: make_cylinder.py [--spacing h] [--rotate A B] [--radius R] [--length L] output.data"""
+current positions alike), for frame-invariance checks. --perturb F moves every particle by a
+random offset of up to F h in each direction (seed --seed), for irregular layouts.
+--style smd writes LAMMPS's MACHDYN atom style instead of csph (one type; kernel radius h, so
+that the MACHDYN support r_i + r_j is 2h like the CSPH default).
+Usage: make_cylinder.py [--spacing h] [--rotate A B] [--perturb F] [--style csph|smd] output.data"""
 import argparse
 import math
-
-parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-parser.add_argument("output")
-parser.add_argument("--spacing", type=float, default=0.081)
-parser.add_argument("--radius", type=float, default=0.32)
-parser.add_argument("--length", type=float, default=3.24)
-parser.add_argument("--density", type=float, default=1000.0)
-parser.add_argument("--rotate", type=float, nargs=2, default=(0.0, 0.0), metavar=("Z_DEG", "X_DEG"))
-args = parser.parse_args()
-
-h = args.spacing
-layers = int(round(args.length / h)) + 1
-reach = int(math.floor(args.radius / h + 1e-9))
-disc = [(i * h, j * h) for j in range(-reach, reach + 1) for i in range(-reach, reach + 1)
-        if (i * i + j * j) * h * h <= args.radius ** 2 * (1 + 1e-9)]
+import random
 
 
 def rotation(z_deg, x_deg):
@@ -34,24 +23,79 @@ def rotation(z_deg, x_deg):
     return [[sum(rx[a][k] * rz[k][b] for k in range(3)) for b in range(3)] for a in range(3)]
 
 
-R = rotation(*args.rotate)
-atoms = []
-for layer in range(layers):
-    z = layer * h
-    for x, y in disc:
-        kind = 2 if layer == 0 else (3 if layer == layers - 1 and x == 0.0 and y == 0.0 else 1)
-        p = [sum(R[a][b] * c for b, c in enumerate((x, y, z))) for a in range(3)]
-        atoms.append((kind, p))
+def cylinder(h, radius, length, rotate=(0.0, 0.0)):
+    """(type, position) of the lattice particles of the cylinder"""
+    layers = int(round(length / h)) + 1
+    reach = int(math.floor(radius / h + 1e-9))
+    disc = [(i * h, j * h) for j in range(-reach, reach + 1) for i in range(-reach, reach + 1)
+            if (i * i + j * j) * h * h <= radius ** 2 * (1 + 1e-9)]
+    turn = rotation(*rotate)
+    atoms = []
+    for layer in range(layers):
+        z = layer * h
+        for x, y in disc:
+            kind = 2 if layer == 0 else (3 if layer == layers - 1 and x == 0.0 and y == 0.0 else 1)
+            atoms.append((kind, [sum(turn[a][b] * c for b, c in enumerate((x, y, z)))
+                                 for a in range(3)]))
+    return atoms
 
-span = math.hypot(args.length, args.radius) + 3.0
-with open(args.output, "w") as out:
-    out.write(f"CSPH bending cylinder, spacing {h}, rotated {args.rotate[0]} deg about z, "
-              f"{args.rotate[1]} deg about x (make_cylinder.py)\n\n")
-    out.write(f"{len(atoms)} atoms\n3 atom types\n\n")
-    for axis in "xyz":
-        out.write(f"{-span:.6f} {span:.6f} {axis}lo {axis}hi\n")
-    out.write("\nAtoms # csph\n\n")
-    for n, (kind, p) in enumerate(atoms, start=1):
-        coords = " ".join(f"{c:.15g}" for c in p)
-        out.write(f"{n} {kind} {h ** 3:.15g} {args.density:.15g} {coords} {coords}\n")
-print(f"{args.output}: {len(atoms)} particles, {len(disc)} per layer, {layers} layers")
+
+def perturb(atoms, amplitude, seed):
+    """moves each particle by a uniform random offset in [-amplitude, amplitude]^3"""
+    rng = random.Random(seed)
+    return [(kind, [c + rng.uniform(-amplitude, amplitude) for c in p]) for kind, p in atoms]
+
+
+def write_data(path, atoms, h, density, title, style="csph", span=None):
+    """atoms as (type, position), each of volume h^3, in atom style csph or smd; smd bodies
+    have a single type, as MACHDYN's smd/tlsph takes coefficients for I = J only and then
+    finds cross-type pairs unset (inputs select the base and the tip by position)"""
+    if span is None:
+        span = max(abs(c) for _, p in atoms for c in p) + 3.0
+    if style == "smd":
+        atoms = [(1, p) for _, p in atoms]
+    ntypes = max(kind for kind, _ in atoms)
+    with open(path, "w") as out:
+        out.write(f"{title}\n\n{len(atoms)} atoms\n{ntypes} atom types\n\n")
+        for axis in "xyz":
+            out.write(f"{-span:.6f} {span:.6f} {axis}lo {axis}hi\n")
+        out.write(f"\nAtoms # {style}\n\n")
+        volume = h ** 3
+        for n, (kind, p) in enumerate(atoms, start=1):
+            coords = " ".join(f"{c:.15g}" for c in p)
+            if style == "csph":
+                out.write(f"{n} {kind} {volume:.15g} {density:.15g} {coords} {coords}\n")
+            else:    # id type mol vfrac rmass radius contact_radius x0 y0 z0 x y z
+                out.write(f"{n} {kind} 1 {volume:.15g} {density * volume:.15g} {h:.15g} "
+                          f"{0.5 * h:.15g} {coords} {coords}\n")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("output")
+    parser.add_argument("--spacing", type=float, default=0.081)
+    parser.add_argument("--radius", type=float, default=0.32)
+    parser.add_argument("--length", type=float, default=3.24)
+    parser.add_argument("--density", type=float, default=1000.0)
+    parser.add_argument("--rotate", type=float, nargs=2, default=(0.0, 0.0),
+                        metavar=("Z_DEG", "X_DEG"))
+    parser.add_argument("--perturb", type=float, default=0.0)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--style", choices=("csph", "smd"), default="csph")
+    args = parser.parse_args()
+
+    h = args.spacing
+    atoms = cylinder(h, args.radius, args.length, args.rotate)
+    if args.perturb > 0.0:
+        atoms = perturb(atoms, args.perturb * h, args.seed)
+    title = (f"CSPH bending cylinder, spacing {h}, rotated {args.rotate[0]} deg about z, "
+             f"{args.rotate[1]} deg about x, perturbed {args.perturb} h (make_cylinder.py)")
+    write_data(args.output, atoms, h, args.density, title, args.style,
+               span=math.hypot(args.length, args.radius) + 3.0)
+    per_layer = sum(1 for _, p in cylinder(h, args.radius, 0.0))
+    print(f"{args.output}: {len(atoms)} particles, {per_layer} per layer, "
+          f"{len(atoms) // per_layer} layers")
+
+
+if __name__ == "__main__":
+    main()

@@ -326,14 +326,15 @@ void PairCSPH::build_partners(double **positions, const double *volumes,
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
 
-  std::vector<int> count(nlocal), partners;
-  std::vector<Vec3> offsets;
-  // the largest partner count so far saves most reallocations
-  partners.reserve(maxindex);
-  offsets.reserve(maxindex);
+  // kept between builds: an update rebuilds lists of millions of entries
+  std::vector<int> &count = build_count, &partners = build_found;
+  std::vector<Vec3> &offsets = build_offsets;
+  count.assign(nlocal, 0);
+  partners.clear();
+  offsets.clear();
   int mymax = 0;
   if (current) {
-    std::vector<int> candidates;
+    std::vector<int> &candidates = build_candidates;
     for (int j = 0; j < nlocal; j++) {
       const int *row = current->firstneigh[j];
       candidates.resize(current->numneigh[j]);

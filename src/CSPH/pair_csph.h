@@ -97,6 +97,7 @@ class PairCSPH : public Pair {
   virtual void reset_reference() {}
   // support radius of owned atom j when its partners are built
   virtual double particle_support(int j) const;
+  double largest_support() const;
   void build_partners(double **positions, const double *volumes,
                       const class NeighList *current = nullptr);
   void refresh_partner_indices();
@@ -110,7 +111,6 @@ class PairCSPH : public Pair {
   int maxindex;
 
   void allocate();
-  double largest_support() const;
   double store_partners(int, int, const int *, const CSPH::Vec3 *, const double *);
   void warn_ill_conditioned(int, double, tagint) const;
   int find_partners(int, double **, const int *, int, bool, std::vector<int> &,
@@ -122,6 +122,8 @@ class PairCSPH : public Pair {
     CSPH::Vec3 offset;
   };
   std::vector<Candidate> inside_scratch;
+  std::vector<int> build_count, build_found, build_candidates;
+  std::vector<CSPH::Vec3> build_offsets;
   std::vector<double> volume_scratch;
   std::vector<CSPH::Vec3> weight_scratch;
 };

@@ -196,7 +196,8 @@ double PairCSPHULSPH::particle_support(int j) const
    partners at updates come from a full neighbor list of the current
    configuration, whose cutoff covers the support radius of every type; a
    support scaled with J may outgrow it, so that case bins the atoms instead.
-   Without updates no list is built.
+   Without updates no list is built. Updates rarer than a typical
+   reneighboring (every 10 steps or so) build the list only when they need it.
 ------------------------------------------------------------------------- */
 
 bool PairCSPHULSPH::updates_from_neighbor_list() const
@@ -204,12 +205,24 @@ bool PairCSPHULSPH::updates_from_neighbor_list() const
   return (update_every > 0 || adaptive > 0.0) && !scale_support;
 }
 
+bool PairCSPHULSPH::occasional_list() const
+{
+  return update_every == 0 || update_every >= 10;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairCSPHULSPH::init_style()
 {
   PairCSPH::init_style();
-  if (updates_from_neighbor_list()) neighbor->add_request(this, NeighConst::REQ_FULL);
+  if (!updates_from_neighbor_list()) return;
+  if (!occasional_list()) {
+    neighbor->add_request(this, NeighConst::REQ_FULL);
+    return;
+  }
+  // built on the spot from current positions: no skin needed
+  auto request = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  request->set_cutoff(largest_support());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -266,6 +279,7 @@ void PairCSPHULSPH::update_reference()
   }
   comm_stage = COMM_VOLUME;
   comm->forward_comm(this, 1);
+  if (updates_from_neighbor_list() && occasional_list()) neighbor->build_one(list);
   build_partners(atom->x, volume_at_update, updates_from_neighbor_list() ? list : nullptr);
   refresh_partner_indices();
   last_update = update->ntimestep;

@@ -62,6 +62,7 @@ class PairCSPHULSPH : public PairCSPH {
   std::vector<CSPH::Vec3> hessian_scratch;
 
   bool updates_from_neighbor_list() const;
+  bool occasional_list() const;
   bool update_due() const;
   CSPH::Vec3 stabilisation_vector(int, double, int, const int *) const;
   void update_reference();
