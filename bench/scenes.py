@@ -10,10 +10,20 @@ from runner import Run
 
 ALL = ["bar", "cylinder", "cylinder_small", "hard", "performance"]
 
-# CSPH formulations: (label, pair style); the 1-D bar adds "active x"
-FORMULATIONS = [("TL", "csph/tlsph"), ("UL3", "csph/ulsph update 3"),
-                ("UL20", "csph/ulsph update 20"), ("SUL3", "csph/ulsph update 3 eta 0.3"),
-                ("SUL20", "csph/ulsph update 20 eta 0.3")]
+# The stabilisation parameter: the paper's 0.3 in 1-D; in 3-D, where the lattice symbol of the
+# stabilised gradient with h = (R/2)(1,1,1) is about 3.5 times weaker (method.md, Appendix A),
+# 1.0 (pair_csph_ulsph.rst, "Choosing eta")
+ETA_1D, ETA_3D = 0.3, 1.0
+
+
+def formulations(eta):
+    """CSPH formulations: (label, pair style); the 1-D bar adds "active x" """
+    return [("TL", "csph/tlsph"), ("UL3", "csph/ulsph update 3"),
+            ("UL20", "csph/ulsph update 20"), ("SUL3", f"csph/ulsph update 3 eta {eta}"),
+            ("SUL20", f"csph/ulsph update 20 eta {eta}")]
+
+
+FORMULATIONS = formulations(ETA_3D)
 MACHDYN = [("MACHDYN hg0", 0.0), ("MACHDYN hg10", 10.0)]
 
 # bar parameter set A: L = 1 m, c = 500 m/s, v0 = 5 m/s
@@ -84,7 +94,7 @@ def bar_measure(run):
 
 def bar(runner, quick, info):
     sizes = [40, 80] if quick else [40, 80, 160, 320]
-    runs = [bar_run(label, n, pair=pair) for n in sizes for label, pair in FORMULATIONS]
+    runs = [bar_run(label, n, pair=pair) for n in sizes for label, pair in formulations(ETA_1D)]
     runs += [bar_run(label, n, hg=hg) for n in sizes for label, hg in MACHDYN]
     runner.execute(runs)
     rows = []
@@ -96,7 +106,7 @@ def bar(runner, quick, info):
                          note=failure_note(run)))
     text = ["## 1-D bar (parameter set A, 2 periods)", "",
             "error = rms(u_B - exact)/u_max against the analytic solution; energy drift = "
-            "max |E - E0|/E0; cost on one core (two runs at a time)."]
+            f"max |E - E0|/E0; cost on one core (two runs at a time). SUL: eta = {ETA_1D}."]
     return text + finish_scene(runner, "bar", rows, "1-D bar: error against cost")
 
 
@@ -183,7 +193,7 @@ def cylinder_scene(runner, quick, scene, vx, tend, with_machdyn, title):
             f"affordable resolution (not a Richardson extrapolation): error = rms over time of "
             f"|u - u_ref| / max |u_ref|. Energy drift = max |E - E0|/E0; mode = largest mean "
             f"zero-energy-mode indicator (compute csph/atom nonaffine). Initial velocity "
-            f"{vx} m/s."]
+            f"{vx} m/s; SUL: eta = {ETA_3D}."]
     text += convergence_note(rows, sizes)
     return text + finish_scene(runner, scene, rows, title)
 
@@ -247,7 +257,7 @@ def hard_cases(runner, quick, info):
     # reference update every step: 20 periods of the bar, 3 of the cylinder (stabilised UL)
     bar_periods = 5 if quick else 20
     tl_long = bar_run("TL", 40, periods=bar_periods, pair="csph/tlsph", tag="_long")
-    sul1 = bar_run("SUL1", 40, periods=bar_periods, pair="csph/ulsph update 1 eta 0.3",
+    sul1 = bar_run("SUL1", 40, periods=bar_periods, pair=f"csph/ulsph update 1 eta {ETA_1D}",
                    tag="_long")
     ul1 = bar_run("UL1", 40, periods=bar_periods, pair="csph/ulsph update 1", tag="_long")
     runs = [tl_long, sul1, ul1]
@@ -264,7 +274,7 @@ def hard_cases(runner, quick, info):
     cyl_tl = cylinder_run(runner, "TL", 0.081, 0.188, cyl_periods_t, pair="csph/tlsph",
                           tag="_update1")
     cyl_sul1 = cylinder_run(runner, "SUL1", 0.081, 0.188, cyl_periods_t,
-                            pair="csph/ulsph update 1 eta 0.3", tag="_update1")
+                            pair=f"csph/ulsph update 1 eta {ETA_3D}", tag="_update1")
     runs += [cyl_tl, cyl_sul1]
 
     def cylinder_every_step(run):
@@ -276,7 +286,7 @@ def hard_cases(runner, quick, info):
 
     # large amplitude: the bar at v0/c = 0.05
     large = [bar_run(label, 40, v0=25.0, pair=pair, tag="_v25")
-             for label, pair in FORMULATIONS if label in ("TL", "UL3", "SUL3")]
+             for label, pair in formulations(ETA_1D) if label in ("TL", "UL3", "SUL3")]
     runs += large
 
     def large_amplitude(run):
@@ -368,24 +378,32 @@ def hard_cases(runner, quick, info):
 
 def performance(runner, quick, info):
     """the cylinder at h = 0.0405 (15633 particles), one run at a time, 1 rank (and TL on 2):
-    cost per particle-step, the ratios the performance targets name, and memory"""
+    cost per particle-step, the ratios the performance targets name, and memory; each case
+    is run twice and the faster run kept"""
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 300
     runs = []
-    for h in (big, small):
-        for label, pair in FORMULATIONS:
-            runs.append(cylinder_run(runner, label, h, 1.88, 0, pair=pair, tag="_perf",
-                                     steps=steps))
-        runs.append(cylinder_run(runner, "MACHDYN hg10", h, 1.88, 0, hg=10.0, tag="_perf",
-                                 steps=steps))
-    two = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph", tag="_perf_np2",
-                       steps=steps)
-    two.ranks = 2
-    runs.append(two)
+    # every case twice, interleaved, keeping the faster: the host's speed drifts by tens of %
+    for repeat in (1, 2):
+        for h in (big, small):
+            for label, pair in FORMULATIONS:
+                runs.append(cylinder_run(runner, label, h, 1.88, 0, pair=pair,
+                                         tag=f"_perf{repeat}", steps=steps))
+            runs.append(cylinder_run(runner, "MACHDYN hg10", h, 1.88, 0, hg=10.0,
+                                     tag=f"_perf{repeat}", steps=steps))
+        two = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
+                           tag=f"_perf{repeat}_np2", steps=steps)
+        two.ranks = 2
+        runs.append(two)
     runner.execute(runs, jobs=1)
-    by = {(r.label, r.resolution, r.ranks): r for r in runs}
-    rows = []
+    by = {}
     for run in runs:
+        key = (run.label, run.resolution, run.ranks)
+        if key not in by or (run.log.get("loop") or math.inf) < (by[key].log.get("loop") or
+                                                                  math.inf):
+            by[key] = run
+    rows = []
+    for run in by.values():
         if run.ranks > 1:
             continue
         row = dict(cost(run, math.nan), scene="performance", formulation=run.label,
@@ -422,7 +440,8 @@ def performance(runner, quick, info):
     natoms = by[("TL", big, 1)].log.get("atoms")
     lines = ["## Performance (cylinder, one run at a time)", "",
              f"{natoms} particles (h = {big}), {steps} steps from the initial state at "
-             f"1.88 m/s, wall time of the run loop (setup excluded) on 1 rank, per "
+             f"1.88 m/s, SUL with eta = {ETA_3D}; the faster of two runs of each case, "
+             f"wall time of the run loop (setup excluded) on 1 rank, per "
              f"particle-step; 2 ranks for the speed-up. Memory: peak RSS of the process, and "
              f"per particle the difference of peak RSS between h = {big} and h = {small} "
              f"over the difference of particles.", "",

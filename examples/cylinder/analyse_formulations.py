@@ -15,9 +15,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 CASES = {"tl": "total Lagrangian", "ul3": "standard UL, update every 3",
-         "ul20": "standard UL, every 20", "sul3": "stabilised UL (h lab), every 3",
-         "sul20": "stabilised UL (h lab), every 20", "sul3_local": "stabilised UL (h local), every 3",
-         "sul20_local": "stabilised UL (h local), every 20"}
+         "ul20": "standard UL, every 20", "sul3": "stabilised UL eta 1 (h lab), every 3",
+         "sul20": "stabilised UL eta 1 (h lab), every 20",
+         "sul6_half_dt": "stabilised UL eta 1 (h lab), every 6 at half the time step",
+         "sul9_third_dt": "stabilised UL eta 1 (h lab), every 9 at a third of the time step",
+         "sul3_local": "stabilised UL eta 1 (h local), every 3",
+         "sul20_local": "stabilised UL eta 1 (h local), every 20",
+         "sul3_eta0.3": "stabilised UL eta 0.3 (h lab), every 3"}
 folder = sys.argv[1]
 
 
@@ -45,11 +49,13 @@ rows = ["| formulation | rms(u_tip - u_tip TL) / max u_x TL | max abs u_y (m) | 
         "indicator max / mean at end | updates | pair us per particle-step | cost / TL |",
         "|---|---:|---:|---:|---:|---:|---:|---:|"]
 for name, data in runs.items():
-    n = min(len(data), len(tl))
-    error = np.sqrt(np.mean(np.sum((data[:n, 2:5] - tl[:n, 2:5]) ** 2, axis=1))) / scale
+    # the TL history interpolated to this run's times (time steps differ)
+    keep = data[:, 1] <= tl[-1, 1]
+    ref = np.column_stack([np.interp(data[keep, 1], tl[:, 1], tl[:, c]) for c in (2, 3, 4)])
+    error = np.sqrt(np.mean(np.sum((data[keep, 2:5] - ref) ** 2, axis=1))) / scale
     drift = np.max(np.abs(data[:, 8] - data[0, 8])) / data[0, 8]
     per_step, updates = cost(name)
-    failed = " (stopped at t = {:.2f} s: inverted particle)".format(data[-1, 1]) if updates < 0 else ""
+    failed = " (stopped at t = {:.2f} s: see its log)".format(data[-1, 1]) if updates < 0 else ""
     rows.append(f"| {CASES[name]}{failed} | {error:.3f} | {np.max(np.abs(data[:, 3])):.1e} | {drift:.2e} | "
                 f"{data[-1, 9]:.3f} / {data[-1, 10]:.3f} | {updates} | {per_step:.3f} | "
                 f"{per_step / tl_cost:.2f} |")
