@@ -32,7 +32,15 @@ def main():
              *[f"- {key}: {value}" for key, value in info.items()], ""]
     for name in args.scenes:
         print(f"== scene {name}", flush=True)
-        lines += scenes.run_scene(name, runner, args.quick, info) + [""]
+        text = scenes.run_scene(name, runner, args.quick, info)
+        with open(os.path.join(args.out, f"{name}_summary.md"), "w") as out:
+            out.write("\n".join([f"(measured {info['date']}, commit {info['git commit']})", ""]
+                                 + text) + "\n")
+    # the summary holds every scene's latest results, also those of earlier invocations
+    for name in scenes.ALL:
+        path = os.path.join(args.out, f"{name}_summary.md")
+        if os.path.exists(path):
+            lines += open(path).read().splitlines() + [""]
     with open(os.path.join(args.out, "summary.md"), "w") as out:
         out.write("\n".join(lines) + "\n")
     print(f"wrote {os.path.join(args.out, 'summary.md')} "

@@ -381,7 +381,7 @@ def performance(runner, quick, info):
     cost per particle-step, the ratios the performance targets name, and memory; each case
     is run twice and the faster run kept"""
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
-    steps = 100 if quick else 300
+    steps = 100 if quick else 600
     runs = []
     # every case twice, interleaved, keeping the faster: the host's speed drifts by tens of %
     for repeat in (1, 2):
