@@ -52,8 +52,8 @@ inline double corrected_hessian_times(const Kernel &kernel, double support,
   Mat3 moment = Mat3::Zero();
   Mat3 third_h = Mat3::Zero();    // column e: sum_k V_k (H_k h) d_e
   for (int k = 0; k < npartner; ++k) {
-    out[k] = volumes[k] *
-        kernel_hessian_times(at, offsets[k], support, h_active).cwiseProduct(keep);
+    out[k] =
+        volumes[k] * kernel_hessian_times(at, offsets[k], support, h_active).cwiseProduct(keep);
     moment.noalias() += volumes[k] * offsets[k] * offsets[k].transpose();
     third_h.noalias() += out[k] * offsets[k].transpose();
   }

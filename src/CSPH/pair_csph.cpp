@@ -273,8 +273,7 @@ void PairCSPH::setup()
 ------------------------------------------------------------------------- */
 
 int PairCSPH::find_partners(int j, double **positions, const int *candidates, int ncandidate,
-                            bool minimum_image, std::vector<int> &found,
-                            std::vector<Vec3> &offsets)
+                            bool minimum_image, std::vector<int> &found, std::vector<Vec3> &offsets)
 {
   const tagint *tag = atom->tag;
   const double support = particle_support(j);
@@ -320,8 +319,7 @@ int PairCSPH::find_partners(int j, double **positions, const int *candidates, in
    else from bins over positions.
 ------------------------------------------------------------------------- */
 
-void PairCSPH::build_partners(double **positions, const double *volumes,
-                              const NeighList *current)
+void PairCSPH::build_partners(double **positions, const double *volumes, const NeighList *current)
 {
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
@@ -415,8 +413,7 @@ double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *o
     fix_partners->partner[j][k] = tag[partners[k]];
     for (int d = 0; d < 3; d++) row[stride * k + d] = weights[k][d];
   }
-  if (stride > 3)
-    extra_weights(j, support, n, partners, offsets, volumes, weights, row);
+  if (stride > 3) extra_weights(j, support, n, partners, offsets, volumes, weights, row);
   return rcond;
 }
 
