@@ -34,7 +34,9 @@ def main():
         print(f"== scene {name}", flush=True)
         text = scenes.run_scene(name, runner, args.quick, info)
         with open(os.path.join(args.out, f"{name}_summary.md"), "w") as out:
-            out.write("\n".join([f"(measured {info['date']}, commit {info['git commit']})", ""]
+            quick = ", --quick subset" if args.quick else ""
+            out.write("\n".join([f"(measured {info['date']}, commit {info['git commit']}{quick})",
+                                  ""]
                                  + text) + "\n")
     # the summary holds every scene's latest results, also those of earlier invocations
     for name in scenes.ALL:

@@ -42,7 +42,9 @@ def largest_difference(a, b):
 
 failures = []
 STYLES = {"tl": "csph/tlsph", "ul": "csph/ulsph update 3", "sul": "csph/ulsph update 3 eta 0.3",
-          "sul_local": "csph/ulsph update 3 eta 0.3 hframe local"}
+          "sul_local": "csph/ulsph update 3 eta 0.3 hframe local",
+          # rare updates take their partners from a list built only at the updates
+          "sul20": "csph/ulsph update 20 eta 1.0"}
 
 
 def check_style(label, style, scratch):
@@ -86,7 +88,8 @@ def check_style(label, style, scratch):
     rotation_error = max(abs(r[4] - s[4]) for r, s in zip(serial_tip, rotated_tip))
     print(f"rotated 30 deg about z, 20 deg about x: largest |u_tip| difference "
           f"{rotation_error:.2e} m of {tip_scale:.3f} m")
-    if rotation_error > 1e-9 * tip_scale and label != "sul":
+    lab_frame_h = "eta" in style and "hframe local" not in style
+    if rotation_error > 1e-9 * tip_scale and not lab_frame_h:
         failures.append(f"{label}: rotated cylinder tip magnitude differs by {rotation_error}")
 
 
