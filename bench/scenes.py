@@ -68,8 +68,9 @@ def failure_note(run):
 def bar_run(label, n, v0=5.0, periods=2, pair=None, hg=None, tag=""):
     name = f"bar_{label.replace(' ', '_')}_N{n}{tag}"
     if hg is None:
+        style, _, options = pair.partition(" ")
         args = ["-in", example("bar1d", "in.bar1d"), "-var", "N", str(n), "-var", "pair",
-                f"{pair.split(' ', 1)[0]} active x {pair.split(' ', 1)[1] if ' ' in pair else ''}",
+                f"{style} active x {options}".strip(),
                 "-var", "v0", str(v0), "-var", "periods", str(periods), "-var", "materials",
                 example("bar1d", "materials.csph")]
     else:
@@ -162,12 +163,17 @@ def tip_error(run, reference):
     return float(np.sqrt(np.mean(np.sum((u[keep] - ref) ** 2, axis=1))) / scale)
 
 
-def cylinder_measure(run, reference):
+def energy_and_mode(run):
+    """energy drift and the largest mean zero-energy-mode indicator (CSPH runs) of a run"""
     rows = np.array(run.series) if run.series else None
     energy = drift(rows[:, run.columns["energy"]]) if rows is not None else math.nan
     mode = float(np.max(rows[:, run.columns["mode_ave"]])) \
         if rows is not None and "mode_ave" in run.columns else math.nan
-    return tip_error(run, reference), energy, mode
+    return energy, mode
+
+
+def cylinder_measure(run, reference):
+    return (tip_error(run, reference),) + energy_and_mode(run)
 
 
 def cylinder_scene(runner, quick, scene, vx, tend, with_machdyn, title):
@@ -323,12 +329,9 @@ def hard_cases(runner, quick, info):
         for label, pair in FORMULATIONS if label in ("TL", "SUL3")]
     runs += stiff
 
-    def near_incompressible(run):
-        rows = np.array(run.series) if run.series else None
-        energy = drift(rows[:, 8]) if rows is not None else math.nan
-        mode = float(np.max(rows[:, 10])) if rows is not None else math.nan
-        return standard_checks(run, energy, mode)
-    cases += [("cylinder 0.188 m/s, nu = 0.499, 1 s", r, near_incompressible) for r in stiff]
+    def stable_without_modes(run):
+        return standard_checks(run, *energy_and_mode(run))
+    cases += [("cylinder 0.188 m/s, nu = 0.499, 1 s", r, stable_without_modes) for r in stiff]
 
     # twisting column
     runner.shell(["/usr/bin/python3", here("make_column.py"), "column.data"])
@@ -341,14 +344,14 @@ def hard_cases(runner, quick, info):
         run.series_file = f"{run.name}.tip.dat"
         run.columns = CYL_CSPH
     runs += twist
-    cases += [("twisting column, omega 100 rad/s", r, near_incompressible) for r in twist]
+    cases += [("twisting column, omega 100 rad/s", r, stable_without_modes) for r in twist]
 
     # coarse: 4 particles across the radius (h = R/3), the paper's amplitude
     coarse = [cylinder_run(runner, label, 0.32 / 3.0, 1.88, 2.0 if quick else 4.0, pair=pair,
                            tag="_coarse")
               for label, pair in FORMULATIONS if label in ("TL", "SUL3", "SUL20")]
     runs += coarse
-    cases += [("cylinder 1.88 m/s, 4 particles across the radius", r, near_incompressible)
+    cases += [("cylinder 1.88 m/s, 4 particles across the radius", r, stable_without_modes)
               for r in coarse]
 
     runner.execute(runs)

@@ -331,15 +331,18 @@ void PairCSPH::build_partners(double **positions, const double *volumes, const N
   partners.clear();
   offsets.clear();
   int mymax = 0;
+  std::vector<int> &candidates = build_candidates;
+  const auto collect = [&](int j, bool minimum_image) {
+    count[j] = find_partners(j, positions, candidates.data(), int(candidates.size()), minimum_image,
+                             partners, offsets);
+    mymax = std::max(mymax, count[j]);
+  };
   if (current) {
-    std::vector<int> &candidates = build_candidates;
     for (int j = 0; j < nlocal; j++) {
       const int *row = current->firstneigh[j];
       candidates.resize(current->numneigh[j]);
       for (int c = 0; c < current->numneigh[j]; c++) candidates[c] = row[c] & NEIGHMASK;
-      count[j] = find_partners(j, positions, candidates.data(), int(candidates.size()), false,
-                               partners, offsets);
-      mymax = std::max(mymax, count[j]);
+      collect(j, false);
     }
   } else {
     const int nall = nlocal + atom->nghost;
@@ -351,12 +354,9 @@ void PairCSPH::build_partners(double **positions, const double *volumes, const N
     double bin = largest_support();
     for (int j = 0; j < nlocal; j++) bin = std::max(bin, particle_support(j));
     const CSPH::CellList cells(points, bin, periodic, domain->boxlo, domain->boxhi);
-    std::vector<int> near;
     for (int j = 0; j < nlocal; j++) {
-      cells.near(points[j], near);
-      count[j] =
-          find_partners(j, positions, near.data(), int(near.size()), true, partners, offsets);
-      mymax = std::max(mymax, count[j]);
+      cells.near(points[j], candidates);
+      collect(j, true);
     }
   }
   int maxpartner = 0;

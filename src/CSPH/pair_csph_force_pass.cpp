@@ -23,6 +23,7 @@
 #include "pair_csph.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_csph_partners.h"
 #include "update.h"
@@ -144,13 +145,15 @@ template void PairCSPH::force_pass<true, false>(int, double);
 template void PairCSPH::force_pass<true, true>(int, double);
 
 /* ----------------------------------------------------------------------
-   standard incremental gradient of the owned particles, for the stabilised
-   gradient of their partners (forward-communicated by the caller)
+   standard incremental gradient of the owned particles and their ghosts, for
+   the stabilised gradient of their partners
 ------------------------------------------------------------------------- */
 
 void PairCSPH::standard_gradients()
 {
   for (int l = 0; l < atom->nlocal; l++) MapRow{fstd[l]} = incremental_gradient(l, false, 0.0);
+  comm_stage = COMM_GRADIENT;
+  comm->forward_comm(this, 9);
 }
 
 /* ----------------------------------------------------------------------

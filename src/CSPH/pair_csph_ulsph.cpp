@@ -135,12 +135,13 @@ void PairCSPHULSPH::extra_weights(int j, double support, int n, const int *partn
    neither on the orientation of the body nor on its deformation
 ------------------------------------------------------------------------- */
 
-Vec3 PairCSPHULSPH::stabilisation_vector(int j, double support, int n, const int *partners) const
+Vec3 PairCSPHULSPH::stabilisation_vector(int j, double support, int n, const int *partners)
 {
   const double length = 0.5 * hscale * support;
   if (!local_frame) return active.project(Vec3::Constant(length));
   double **x0 = atom->x0;
-  std::vector<Vec3> initial(n);
+  std::vector<Vec3> &initial = frame_scratch;
+  initial.resize(n);
   for (int k = 0; k < n; k++) {
     double delta[3];
     for (int d = 0; d < 3; d++) delta[d] = x0[partners[k]][d] - x0[j][d];
@@ -260,11 +261,7 @@ bool PairCSPHULSPH::update_due() const
 void PairCSPHULSPH::update_reference()
 {
   const bool stabilised = eta > 0.0;
-  if (stabilised) {
-    standard_gradients();
-    comm_stage = COMM_GRADIENT;
-    comm->forward_comm(this, 9);
-  }
+  if (stabilised) standard_gradients();
   for (int j = 0; j < atom->nlocal; j++) {
     Eigen::Map<RowMajor3> history(fix_partners->history[j]);
     const Mat3 F = incremental_gradient(j, stabilised, eta) * history;
@@ -297,8 +294,6 @@ void PairCSPHULSPH::compute(int eflag, int vflag)
   if (update_due()) update_reference();
   if (eta > 0.0) {
     standard_gradients();
-    comm_stage = COMM_GRADIENT;
-    comm->forward_comm(this, 9);
     force_pass<true, true>(eflag, eta);
     comm->reverse_comm(this, 9);
     stabilisation_forces(eta);

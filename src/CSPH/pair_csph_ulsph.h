@@ -59,12 +59,12 @@ class PairCSPHULSPH : public PairCSPH {
   bigint last_update;    // step of the last reference update
   bigint updates_this_run;
   double largest_increment;    // max |f - I| over all processes at the last step
-  std::vector<CSPH::Vec3> hessian_scratch;
+  std::vector<CSPH::Vec3> hessian_scratch, frame_scratch;    // per atom at updates
 
   bool updates_from_neighbor_list() const;
   bool occasional_list() const;
   bool update_due() const;
-  CSPH::Vec3 stabilisation_vector(int, double, int, const int *) const;
+  CSPH::Vec3 stabilisation_vector(int, double, int, const int *);
   void update_reference();
 };
 

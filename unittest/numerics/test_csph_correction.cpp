@@ -3,7 +3,7 @@
 // perturbed lattice blocks in 1-D, 2-D and 3-D, at interior, face and corner particles.
 
 #include "csph_correction.h"
-#include "csph_test_cloud.h"
+#include "csph_test_params.h"
 
 #include <gtest/gtest.h>
 
@@ -50,17 +50,12 @@ class CorrectionTest : public ::testing::TestWithParam<std::tuple<KernelType, in
   Kernel kernel() const { return Kernel(type(), dim()); }
   ActiveDims active() const { return active_for(dim()); }
   static constexpr int N = 6;
-  static constexpr double DX = 0.37;       // deliberately not 1, to expose unit errors
+  static constexpr double DX = 0.37;    // deliberately not 1, to expose unit errors
   static constexpr double SUPPORT = 2.0 * DX;
   static constexpr double PERTURB = 0.2;
   static constexpr unsigned SEED = 20240611u;
   Cloud cloud() const { return make_cloud(active(), N, DX, PERTURB, SEED + dim()); }
 };
-
-std::string param_name(const ::testing::TestParamInfo<CorrectionTest::ParamType> &info)
-{
-  return type_name(std::get<0>(info.param)) + "_" + std::to_string(std::get<1>(info.param)) + "D";
-}
 
 }    // namespace
 
@@ -85,7 +80,8 @@ TEST(KernelGradient, MatchesFiniteDifferenceAndPointsTowardsPartner)
         e[b] = h;
         fd[b] = (k.value((d - e).norm(), R) - k.value((d + e).norm(), R)) / (2.0 * h);
       }
-      EXPECT_LT((g - fd).norm(), 1e-6 * (1.0 + g.norm())) << type_name(t) << " d = " << d.transpose();
+      EXPECT_LT((g - fd).norm(), 1e-6 * (1.0 + g.norm()))
+          << type_name(t) << " d = " << d.transpose();
       EXPECT_GT(g.dot(d), 0.0);    // W' < 0: points from j towards k
       EXPECT_LT(g.cross(d).norm(), 1e-12 * g.norm() * d.norm());    // radial
     }
@@ -150,7 +146,9 @@ TEST_P(CorrectionTest, LinearFieldGradientIsExact)
   const Vec3 b = random_vector(gen);
   // the field only varies along active directions; its gradient there is A restricted to them
   const Mat3 expected = A * active_identity(c.active);
-  auto u = [&](int p) { return Vec3(A * c.active.project(c.x[p]) + b); };
+  auto u = [&](int p) {
+    return Vec3(A * c.active.project(c.x[p]) + b);
+  };
   for (const Site &s : sites(dim())) {
     SCOPED_TRACE(s.name);
     const int j = c.index(s.i, s.j, s.k);
@@ -175,9 +173,7 @@ TEST_P(CorrectionTest, HeldDirectionsGetNoWeight)
     const Weights w = weights_at(k, c, c.index(s.i, s.j, s.k), SUPPORT);
     for (const Vec3 &g : w.G)
       for (int d = 0; d < 3; ++d)
-        if (!c.active[d]) {
-          EXPECT_EQ(g[d], 0.0);
-        }
+        if (!c.active[d]) { EXPECT_EQ(g[d], 0.0); }
   }
 }
 
@@ -202,9 +198,7 @@ TEST_P(CorrectionTest, InvariantToVolumeScaleAndCovariantToLengthScale)
     // In 1-D and 2-D the correction matrix carries an identity block on the held directions,
     // so its condition number depends on the absolute scale of the volumes; only in 3-D is the
     // reciprocal condition invariant to a common volume factor.
-    if (dim() == 3) {
-      EXPECT_NEAR(r2, w.rcond, 1e-12);
-    }
+    if (dim() == 3) { EXPECT_NEAR(r2, w.rcond, 1e-12); }
     EXPECT_GT(r2, 0.0);
 
     std::vector<Vec3> d3(w.nb.offset);
@@ -235,11 +229,8 @@ TEST_P(CorrectionTest, UnperturbedInteriorHasZeroSelfWeight)
   EXPECT_LT(w.self.norm(), 1e-12 / DX);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKernelsAndDims, CorrectionTest,
-                         ::testing::Combine(::testing::Values(KernelType::CUBIC_SPLINE,
-                                                              KernelType::WENDLAND_C2),
-                                            ::testing::Values(1, 2, 3)),
-                         param_name);
+INSTANTIATE_TEST_SUITE_P(AllKernelsAndDims, CorrectionTest, all_kernels_and_dims(),
+                         kernel_and_dim_name);
 
 TEST(CorrectedGradient, RotationCovariant3D)
 {
@@ -255,8 +246,8 @@ TEST(CorrectedGradient, RotationCovariant3D)
     const int m = w.nb.size();
     std::vector<Vec3> d(m), G(m);
     for (int n = 0; n < m; ++n) d[n] = Q * w.nb.offset[n];
-    const double r = CSPH::corrected_gradient_weights(k, 2.0, a, m, d.data(), w.nb.volume.data(),
-                                                      G.data());
+    const double r =
+        CSPH::corrected_gradient_weights(k, 2.0, a, m, d.data(), w.nb.volume.data(), G.data());
     EXPECT_NEAR(r, w.rcond, 1e-12);
     for (int n = 0; n < m; ++n) EXPECT_LT((G[n] - Q * w.G[n]).norm(), 1e-12 * (1 + w.G[n].norm()));
   }
@@ -325,7 +316,8 @@ TEST(CorrectedGradient, DegenerateNeighbourhoodsAreFlaggedSingular)
     Vec3 d[1] = {Vec3(0.9, 0, 0)};
     double V[1] = {1.0};
     Vec3 G[1];
-    const double r = CSPH::corrected_gradient_weights(k1, R, ActiveDims(true, false, false), 1, d, V, G);
+    const double r =
+        CSPH::corrected_gradient_weights(k1, R, ActiveDims(true, false, false), 1, d, V, G);
     EXPECT_GT(r, 0.0);
     EXPECT_NEAR(G[0][0], 1.0 / 0.9, 1e-13);    // (u_k - u_j) G = du/dx exactly for linear u
   }
@@ -369,14 +361,17 @@ TEST_P(CorrectionTest, KernelCorrectionReproducesConstantAndLinearFields)
   const Mat3 A = random_matrix(gen);
   const Vec3 b = random_vector(gen);
   const double c0 = 2.75;
-  auto u = [&](const Vec3 &x) { return Vec3(A * c.active.project(x) + b); };
+  auto u = [&](const Vec3 &x) {
+    return Vec3(A * c.active.project(x) + b);
+  };
 
   std::vector<std::pair<std::string, Vec3>> points;
   for (const Site &s : sites(dim())) {
     const Vec3 xp = c.x[c.index(s.i, s.j, s.k)];
     points.emplace_back(std::string(s.name) + " particle", xp);    // self included, d = 0
     // a point off the particles, inside the block
-    points.emplace_back(std::string(s.name) + " off-particle", xp + c.active.project(Vec3(0.31, 0.17, 0.23) * DX));
+    points.emplace_back(std::string(s.name) + " off-particle",
+                        xp + c.active.project(Vec3(0.31, 0.17, 0.23) * DX));
   }
   for (const auto &pt : points) {
     SCOPED_TRACE(pt.first);
@@ -396,9 +391,7 @@ TEST_P(CorrectionTest, KernelCorrectionReproducesConstantAndLinearFields)
     EXPECT_LT((sum_lin - u(pt.second)).norm(), 1e-12 * (1.0 + A.norm() + b.norm()));
     EXPECT_LT(first_moment.norm(), 1e-13);
     for (int d = 0; d < 3; ++d)
-      if (!c.active[d]) {
-        EXPECT_EQ(e.kc.beta[d], 0.0);
-      }
+      if (!c.active[d]) { EXPECT_EQ(e.kc.beta[d], 0.0); }
   }
 }
 
@@ -412,6 +405,7 @@ TEST_P(CorrectionTest, KernelCorrectionOnSymmetricLatticeIsShepard)
   const Evaluation e = evaluate_at(k, c, c.x[c.index(s.i, s.j, s.k)], SUPPORT);
   EXPECT_LT(e.kc.beta.norm(), 1e-12 / DX);
   double sum = 0.0;
-  for (int n = 0; n < int(e.index.size()); ++n) sum += e.volume[n] * k.value(e.offset[n].norm(), SUPPORT);
+  for (int n = 0; n < int(e.index.size()); ++n)
+    sum += e.volume[n] * k.value(e.offset[n].norm(), SUPPORT);
   EXPECT_NEAR(e.kc.alpha, 1.0 / sum, 1e-12 / sum);
 }

@@ -5,7 +5,7 @@
 // and Appendix A.
 
 #include "csph_hessian.h"
-#include "csph_test_cloud.h"
+#include "csph_test_params.h"
 
 #include <gtest/gtest.h>
 
@@ -36,7 +36,6 @@ Cloud make_lattice(const ActiveDims &active, int n, double dx)
   for (double &v : c.volume) v = std::pow(dx, active.count());
   return c;
 }
-
 
 // corrected Hessian weights Hhat_jk of particle j (k != j) and the implied self weight
 struct HessianWeights {
@@ -109,11 +108,6 @@ class HessianTest : public ::testing::TestWithParam<std::tuple<KernelType, int>>
   // stabilisation vector: the spacing in each active direction (method.md 5.2, option A)
   Vec3 h_vector() const { return active().project(DX * Vec3(1.0, 1.0, 1.0)); }
 };
-
-std::string param_name(const ::testing::TestParamInfo<HessianTest::ParamType> &info)
-{
-  return type_name(std::get<0>(info.param)) + "_" + std::to_string(std::get<1>(info.param)) + "D";
-}
 
 }    // namespace
 
@@ -224,7 +218,9 @@ TEST_P(HessianTest, FirstMomentVanishesSoLinearFieldsHaveZeroHessian)
   std::mt19937 gen(77 + dim());
   const Vec3 a = random_vector(gen);
   const double b = 0.83;
-  auto u = [&](int p) { return a.dot(c.active.project(c.x[p])) + b; };
+  auto u = [&](int p) {
+    return a.dot(c.active.project(c.x[p])) + b;
+  };
   for (const Site &s : sites(dim())) {
     SCOPED_TRACE(s.name);
     const int j = c.index(s.i, s.j, s.k);
@@ -241,8 +237,8 @@ TEST_P(HessianTest, FirstMomentVanishesSoLinearFieldsHaveZeroHessian)
       Mat3 T = Mat3::Zero(), T_raw = Mat3::Zero();
       for (int n = 0; n < w.nb.size(); ++n) {
         T += w.nb.offset[n][e] * w.H[n];
-        T_raw += w.nb.offset[n][e] * w.nb.volume[n] *
-            CSPH::kernel_hessian(k, w.nb.offset[n], SUPPORT);
+        T_raw +=
+            w.nb.offset[n][e] * w.nb.volume[n] * CSPH::kernel_hessian(k, w.nb.offset[n], SUPPORT);
       }
       EXPECT_LT(T.norm(), 1e-12 * scale) << "component e = " << e << "\n" << T;
       if (s.name != std::string("interior") && c.active[e]) {
@@ -287,9 +283,7 @@ TEST_P(HessianTest, ActiveBlockHasNoCouplingToHeldDirections)
     for (const Mat3 &h : w.H)
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
-          if (c.active[a] != c.active[b]) {
-            EXPECT_EQ(h(a, b), 0.0);
-          }
+          if (c.active[a] != c.active[b]) { EXPECT_EQ(h(a, b), 0.0); }
   }
 }
 
@@ -369,11 +363,8 @@ TEST_P(HessianTest, UnperturbedInteriorNeedsNoCorrection)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKernelsAndDims, HessianTest,
-                         ::testing::Combine(::testing::Values(KernelType::CUBIC_SPLINE,
-                                                              KernelType::WENDLAND_C2),
-                                            ::testing::Values(1, 2, 3)),
-                         param_name);
+INSTANTIATE_TEST_SUITE_P(AllKernelsAndDims, HessianTest, all_kernels_and_dims(),
+                         kernel_and_dim_name);
 
 TEST(CorrectedHessian, RotationCovariant3D)
 {
@@ -390,8 +381,8 @@ TEST(CorrectedHessian, RotationCovariant3D)
     std::vector<Vec3> d(m);
     std::vector<Mat3> H(m);
     for (int n = 0; n < m; ++n) d[n] = Q * w.nb.offset[n];
-    const double r = CSPH::corrected_hessian_weights(k, 2.0, a, m, d.data(), w.nb.volume.data(),
-                                                     H.data());
+    const double r =
+        CSPH::corrected_hessian_weights(k, 2.0, a, m, d.data(), w.nb.volume.data(), H.data());
     EXPECT_NEAR(r, w.rcond, 1e-12);
     for (int n = 0; n < m; ++n)
       EXPECT_LT((H[n] - Q * w.H[n] * Q.transpose()).norm(), 1e-12 * (1 + w.H[n].norm()));
@@ -490,7 +481,8 @@ TEST(CorrectedHessian, LatticeQuadraticConsistency3D)
     Q(d, d) = 1.0;
     const Mat3 H = quadratic_hessian(c, w, j, Q, Vec3(0.4, -0.2, 0.9));
     const double ratio = H(d, d);
-    if (d == 0) std::printf("[ info     ] 3-D lattice quadrature ratio H_xx / Q_xx = %.4f\n", ratio);
+    if (d == 0)
+      std::printf("[ info     ] 3-D lattice quadrature ratio H_xx / Q_xx = %.4f\n", ratio);
     EXPECT_GT(ratio, 0.9);
     EXPECT_LT(ratio, 1.2);
   }
@@ -575,9 +567,9 @@ TEST(CorrectedHessian, DegenerateNeighbourhoodsAreFlaggedSingular)
               1e-3);
     const ActiveDims a2(true, true, false);
     for (Vec3 &v : d) v = a2.project(v);
-    EXPECT_GT(CSPH::corrected_hessian_weights(k2, R, a2, int(d.size()), d.data(), V.data(),
-                                              H.data()),
-              1e-3);
+    EXPECT_GT(
+        CSPH::corrected_hessian_weights(k2, R, a2, int(d.size()), d.data(), V.data(), H.data()),
+        1e-3);
   }
 }
 
@@ -597,11 +589,13 @@ TEST(StabilisedWeights, AreGradientPlusEtaHessianTimesH)
     EXPECT_NEAR(sw.s, g.dot(h), 1e-15 * (1 + g.norm() * h.norm()));
   }
   const Vec3 g(0.3, -1.0, 2.0);
-  const CSPH::StabilisedWeights zero = CSPH::stabilised_weights(g, Vec3(1, 1, 1), Vec3(1, 1, 1), 0.0);
+  const CSPH::StabilisedWeights zero =
+      CSPH::stabilised_weights(g, Vec3(1, 1, 1), Vec3(1, 1, 1), 0.0);
   EXPECT_EQ(zero.w, g);
   // the components: w = g + eta H h with H = diag(1, 2, 3), h = (1, 0, -1), eta = 0.5
   const Mat3 D = Vec3(1.0, 2.0, 3.0).asDiagonal();
-  const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(g, D * Vec3(1, 0, -1), Vec3(1, 0, -1), 0.5);
+  const CSPH::StabilisedWeights sw =
+      CSPH::stabilised_weights(g, D * Vec3(1, 0, -1), Vec3(1, 0, -1), 0.5);
   EXPECT_NEAR(sw.w[0], 0.3 + 0.5, 1e-15);
   EXPECT_NEAR(sw.w[1], -1.0, 1e-15);
   EXPECT_NEAR(sw.w[2], 2.0 - 1.5, 1e-15);
@@ -621,7 +615,9 @@ TEST_P(HessianTest, StabilisedGradientOfLinearFieldIsExact)
   const Mat3 P = active_identity(c.active);
   const Mat3 expected = A * P;
   const Vec3 h = h_vector();
-  auto u = [&](int p) { return Vec3(A * c.active.project(c.x[p]) + b); };
+  auto u = [&](int p) {
+    return Vec3(A * c.active.project(c.x[p]) + b);
+  };
   auto standard_gradient = [&](int l) {
     const GradientWeights g = gradient_at(k, c, l, SUPPORT);
     Mat3 f = Mat3::Zero();
@@ -659,7 +655,8 @@ TEST_P(HessianTest, StabilisedGradientOfLinearFieldIsExact)
     two_hop += one_hop;
     EXPECT_LT(hess_part.norm(), 1e-12 * hess_scale) << hess_part;
     EXPECT_GT(hess_scale, 1e-3 * A.norm());
-    EXPECT_LT((one_hop - expected).norm(), 1e-11 * (1.0 + A.norm())) << one_hop << "\nvs\n" << expected;
+    EXPECT_LT((one_hop - expected).norm(), 1e-11 * (1.0 + A.norm())) << one_hop << "\nvs\n"
+                                                                     << expected;
     EXPECT_LT((one_hop_abs - expected).norm(), 1e-10 * (1.0 + A.norm() + b.norm()));
     EXPECT_LT((two_hop - expected).norm(), 1e-10 * (1.0 + A.norm())) << two_hop;
     // the s weights sum to zero with their self weight, and s_jl = g_jl . h
@@ -678,7 +675,9 @@ TEST(StabilisedGradient, ZigZagModeIsSeenOnlyByTheHessianTerm)
   const double dx = 0.37, R = 2.0 * dx, eta = 0.3, h = dx;
   const ActiveDims a(true, false, false);
   const Cloud c = make_lattice(a, 12, dx);
-  auto u = [](int p) { return (p % 2 == 0) ? 1.0 : -1.0; };
+  auto u = [](int p) {
+    return (p % 2 == 0) ? 1.0 : -1.0;
+  };
   for (KernelType t : {KernelType::CUBIC_SPLINE, KernelType::WENDLAND_C2}) {
     SCOPED_TRACE(type_name(t));
     const Kernel k(t, 1);
@@ -704,7 +703,8 @@ TEST(StabilisedGradient, ZigZagModeIsSeenOnlyByTheHessianTerm)
       }
       const double expected = -4.0 * eta * h * u(j) * dx * k.deriv2(dx, R);
       EXPECT_NEAR(hess_term, expected, 1e-10 / dx);
-      EXPECT_NEAR(stabilised, expected, 1e-10 / dx);    // the gradient-of-gradient term is blind too
+      EXPECT_NEAR(stabilised, expected,
+                  1e-10 / dx);    // the gradient-of-gradient term is blind too
       EXPECT_GT(std::abs(hess_term), 0.1 / dx);
       if (t == KernelType::CUBIC_SPLINE) {
         EXPECT_NEAR(hess_term, -4.0 * eta * u(j) / dx, 1e-10 / dx);

@@ -2,6 +2,7 @@
 // smoothness. Everything is checked against independent quadrature / finite differences.
 
 #include "csph_kernel.h"
+#include "csph_test_params.h"
 
 #include <gtest/gtest.h>
 
@@ -13,15 +14,13 @@
 
 using CSPH::Kernel;
 using CSPH::KernelType;
+using CSPHTestCloud::all_kernels_and_dims;
+using CSPHTestCloud::kernel_and_dim_name;
+using CSPHTestCloud::type_name;
 
 namespace {
 
 constexpr double PI = 3.14159265358979323846;
-
-std::string type_name(KernelType t)
-{
-  return t == KernelType::CUBIC_SPLINE ? "CubicSpline" : "WendlandC2";
-}
 
 // composite Simpson rule of f on [a, b] with n (even) intervals
 double simpson(const std::function<double(double)> &f, double a, double b, int n)
@@ -39,9 +38,9 @@ double kernel_integral(const Kernel &k, double R)
   const int d = k.dimension();
   auto integrand = [&](double r) {
     const double w = k.value(r, R);
-    if (d == 1) return 2.0 * w;                 // both half-lines
-    if (d == 2) return 2.0 * PI * r * w;        // polar
-    return 4.0 * PI * r * r * w;                // spherical shells
+    if (d == 1) return 2.0 * w;             // both half-lines
+    if (d == 2) return 2.0 * PI * r * w;    // polar
+    return 4.0 * PI * r * r * w;            // spherical shells
   };
   const int n = 20000;
   return simpson(integrand, 0.0, 0.5 * R, n) + simpson(integrand, 0.5 * R, R, n);
@@ -101,7 +100,11 @@ TEST_P(KernelTest, DerivMatchesFiniteDifferenceOfValue)
   const Kernel k = kernel();
   const double R = 1.3;
   const double h = 1e-5 * R;
-  const double scale = max_abs([&](double r) { return k.deriv(r, R); }, R);
+  const double scale = max_abs(
+      [&](double r) {
+        return k.deriv(r, R);
+      },
+      R);
   ASSERT_GT(scale, 0.0);
   for (int i = 1; i < 400; ++i) {
     const double r = R * (i + 0.37) / 400.0;
@@ -116,12 +119,17 @@ TEST_P(KernelTest, Deriv2MatchesFiniteDifferenceOfDeriv)
   const Kernel k = kernel();
   const double R = 1.3;
   const double h = 1e-5 * R;
-  const double scale = max_abs([&](double r) { return k.deriv2(r, R); }, R);
+  const double scale = max_abs(
+      [&](double r) {
+        return k.deriv2(r, R);
+      },
+      R);
   ASSERT_GT(scale, 0.0);
   for (int i = 1; i < 400; ++i) {
     const double r = R * (i + 0.37) / 400.0;
     if (r + h >= R) continue;
-    if (type() == KernelType::CUBIC_SPLINE && std::fabs(r - 0.5 * R) < 2.0 * h) continue;    // kink of W''
+    if (type() == KernelType::CUBIC_SPLINE && std::fabs(r - 0.5 * R) < 2.0 * h)
+      continue;    // kink of W''
     const double fd = (k.deriv(r + h, R) - k.deriv(r - h, R)) / (2.0 * h);
     EXPECT_NEAR(k.deriv2(r, R), fd, 1e-6 * scale) << "r = " << r;
     // and the second difference of the value itself
@@ -159,7 +167,13 @@ TEST_P(KernelTest, ContinuousUpToSecondDerivativeAtSupportEdge)
   const double R = 1.7;
   const double r = R * (1.0 - 1e-6);
   EXPECT_LT(std::fabs(k.value(r, R)), 1e-9 * k.value(0.0, R));
-  EXPECT_LT(std::fabs(k.deriv(r, R)), 1e-9 * max_abs([&](double s) { return k.deriv(s, R); }, R));
+  EXPECT_LT(std::fabs(k.deriv(r, R)),
+            1e-9 *
+                max_abs(
+                    [&](double s) {
+                      return k.deriv(s, R);
+                    },
+                    R));
   EXPECT_LT(std::fabs(k.deriv2(r, R)), 1e-5 * std::fabs(k.deriv2(0.0, R)));
 }
 
@@ -176,14 +190,7 @@ TEST_P(KernelTest, ScalesWithSupportRadius)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKernels, KernelTest,
-                         ::testing::Combine(::testing::Values(KernelType::CUBIC_SPLINE,
-                                                              KernelType::WENDLAND_C2),
-                                            ::testing::Values(1, 2, 3)),
-                         [](const ::testing::TestParamInfo<KernelTest::ParamType> &info) {
-                           return type_name(std::get<0>(info.param)) + "_" +
-                               std::to_string(std::get<1>(info.param)) + "D";
-                         });
+INSTANTIATE_TEST_SUITE_P(AllKernels, KernelTest, all_kernels_and_dims(), kernel_and_dim_name);
 
 // The cubic spline is a piecewise polynomial joined at q = 1/2 (r = R/2, Monaghan's q_s = 1);
 // the B-spline is C2 there, so value, slope and curvature agree from both sides.
