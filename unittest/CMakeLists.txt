@@ -52,6 +52,9 @@ csph_add_test(CSPH:mpi:kill_and_resume ${CSPH_PYTHON}
 csph_add_test(CSPH:mpi:partner_beyond_ghost_cutoff ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_errors_mpi.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp>)
+csph_add_test(CSPH:mpi:hybrid_wall_contact ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_hybrid.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.hybrid)
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
@@ -64,5 +67,5 @@ foreach(name tlsph ulsph errors)
 endforeach()
 if(TARGET test_csph_kernel)
   add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
-                   test_csph_hessian)
+                   test_csph_hessian test_csph_hourglass)
 endif()

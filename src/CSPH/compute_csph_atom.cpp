@@ -18,9 +18,11 @@
 #include "compute_csph_atom.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "csph_material.h"
+#include "csph_stencil.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_csph_partners.h"
 #include "force.h"
 #include "memory.h"
 #include "pair_csph.h"
@@ -31,14 +33,16 @@
 using namespace LAMMPS_NS;
 using CSPH::Mat3;
 
-static const char *const KEYWORDS = "J, F, stress, vonmises, energy, partners or nonaffine";
+static const char *const KEYWORDS =
+    "J, F, stress, vonmises, energy, partners, nonaffine or hourglass";
 
 /* ----------------------------------------------------------------------
    compute ID group csph/atom keyword ...
 ------------------------------------------------------------------------- */
 
 ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), ncolumns(0), nmax(0), values(nullptr), pair(nullptr)
+    Compute(lmp, narg, arg), ncolumns(0), nmax(0), nmax_gradient(0), values(nullptr),
+    gradients(nullptr), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute csph/atom", error);
   int columns = 0;
@@ -65,6 +69,10 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "nonaffine") {
       quantities.push_back(NONAFFINE);
       columns += 1;
+    } else if (key == "hourglass") {
+      quantities.push_back(HOURGLASS);
+      columns += 1;
+      comm_forward = 9;
     } else {
       error->all(FLERR, iarg, "Compute csph/atom: unknown keyword {}; expected {}", key, KEYWORDS);
     }
@@ -79,14 +87,14 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
 ComputeCSPHAtom::~ComputeCSPHAtom()
 {
   memory->destroy(values);
+  memory->destroy(gradients);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void ComputeCSPHAtom::init()
 {
-  pair = dynamic_cast<PairCSPH *>(force->pair);
-  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Compute csph/atom requires a csph pair style");
+  pair = PairCSPH::instance(lmp, "Compute csph/atom");
 }
 
 /* ----------------------------------------------------------------------
@@ -119,35 +127,42 @@ void ComputeCSPHAtom::fill(int i, double *row) const
         row[n++] = atom->vfrac[i] * law.energy_density(F);
         break;
       case PARTNERS:
-        row[n++] = pair->partner_store()->npartner[i];
+        row[n++] = pair->stencil().count(i);
         break;
       case NONAFFINE:
-        row[n++] = nonaffine(i);
+        row[n++] = nonaffine(i, false);
+        break;
+      case HOURGLASS:
+        row[n++] = nonaffine(i, true);
         break;
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   zero-energy-mode indicator: rms of the partner offsets that F does not
-   explain, sqrt(sum_k |dx_k - F dX_k|^2 / sum_k |dX_k|^2), dX from x0
+   rms of the partner offsets that the deformation does not explain,
+   sqrt(sum_k |dx_k - A_k dX_k|^2 / sum_k |dX_k|^2) with dX from x0:
+   nonaffine: A_k = F_i, so also a smooth curvature counts (about
+   |grad F| spacing / 2); hourglass: A_k = (F_i + F_k)/2, zero for every
+   quadratic field where F is exact, so it sees the zero-energy modes only
 ------------------------------------------------------------------------- */
 
-double ComputeCSPHAtom::nonaffine(int i) const
+double ComputeCSPHAtom::nonaffine(int i, bool midpoint) const
 {
   const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
   double **x = atom->x;
   double **x0 = atom->x0;
-  const int *index = pair->partner_indices(i);
+  const CSPHStencil::Row partners = pair->stencil().row(i);
   double residual = 0.0, scale = 0.0;
-  for (int k = 0; k < pair->partner_store()->npartner[i]; k++) {
-    const int m = index[k];
+  for (int k = 0; k < partners.n; k++) {
+    const int m = partners.index[k];
     double initial[3] = {x0[m][0] - x0[i][0], x0[m][1] - x0[i][1], x0[m][2] - x0[i][2]};
     domain->minimum_image(FLERR, initial);
     const CSPH::Vec3 dX = pair->active_dims().project(CSPH::Vec3::Map(initial));
     const CSPH::Vec3 dx =
         pair->active_dims().project(CSPH::Vec3::Map(x[m]) - CSPH::Vec3::Map(x[i]));
-    residual += (dx - F * dX).squaredNorm();
+    const Mat3 A = midpoint ? Mat3(0.5 * (F + Eigen::Map<const CSPH::RowMajor3>(gradients[m]))) : F;
+    residual += (dx - A * dX).squaredNorm();
     scale += dX.squaredNorm();
   }
   return scale > 0.0 ? std::sqrt(residual / scale) : 0.0;
@@ -166,9 +181,18 @@ void ComputeCSPHAtom::compute_peratom()
     array_atom = values;
     vector_atom = values[0];    // rows of one column are contiguous
   }
+  if (comm_forward) {
+    if (atom->nmax > nmax_gradient) {
+      nmax_gradient = atom->nmax;
+      memory->grow(gradients, nmax_gradient, 9, "csph/atom:gradients");
+    }
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int c = 0; c < 9; c++) gradients[i][c] = pair->deformation_gradient(i)[c];
+    comm->forward_comm(this, 9);
+  }
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (mask[i] & groupbit)
+    if ((mask[i] & groupbit) && pair->member(i))
       fill(i, values[i]);
     else
       for (int c = 0; c < ncolumns; c++) values[i][c] = 0.0;
@@ -177,7 +201,25 @@ void ComputeCSPHAtom::compute_peratom()
 
 /* ---------------------------------------------------------------------- */
 
+int ComputeCSPHAtom::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                       int * /*pbc*/)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int c = 0; c < 9; c++) buf[m++] = gradients[list[i]][c];
+  return m;
+}
+
+void ComputeCSPHAtom::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 9; c++) gradients[i][c] = buf[m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
 double ComputeCSPHAtom::memory_usage()
 {
-  return (double) nmax * ncolumns * sizeof(double);
+  return (double) nmax * ncolumns * sizeof(double) + 9.0 * nmax_gradient * sizeof(double);
 }

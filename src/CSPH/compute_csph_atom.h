@@ -30,16 +30,19 @@ class ComputeCSPHAtom : public Compute {
   ~ComputeCSPHAtom() override;
   void init() override;
   void compute_peratom() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
  private:
-  enum Quantity { JACOBIAN, DEFGRAD, STRESS, VONMISES, ENERGY, PARTNERS, NONAFFINE };
+  enum Quantity { JACOBIAN, DEFGRAD, STRESS, VONMISES, ENERGY, PARTNERS, NONAFFINE, HOURGLASS };
   std::vector<Quantity> quantities;
-  int ncolumns, nmax;
+  int ncolumns, nmax, nmax_gradient;
   double **values;
+  double **gradients;    // F of owned and ghost atoms, for the hourglass indicator
   class PairCSPH *pair;
   void fill(int, double *) const;
-  double nonaffine(int) const;
+  double nonaffine(int, bool midpoint) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -7,38 +7,13 @@
 #define CSPH_CORRECTION_H
 
 #include "csph_kernel.h"
-
-#include <Eigen/Dense>
+#include "csph_linalg.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace CSPH {
-
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-// per-atom 3x3 tensors are stored row-major in LAMMPS arrays of 9 doubles
-using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-
-// The directions in which a body deforms. 1-D and 2-D problems are run in LAMMPS's 3-D (or 2-D)
-// box with the remaining directions held rigid: offsets are projected onto the active
-// directions and the deformation gradient is the identity in the others.
-class ActiveDims {
- public:
-  explicit ActiveDims(bool x = true, bool y = true, bool z = true) : flags{x, y, z} {}
-
-  bool operator[](int d) const { return flags[d]; }
-  int count() const { return int(flags[0]) + int(flags[1]) + int(flags[2]); }
-  Vec3 project(const Vec3 &v) const
-  {
-    return {flags[0] ? v[0] : 0.0, flags[1] ? v[1] : 0.0, flags[2] ? v[2] : 0.0};
-  }
-  // identity on the held directions, zero on the active ones
-  Mat3 held_identity() const { return Vec3(!flags[0], !flags[1], !flags[2]).asDiagonal(); }
-
- private:
-  bool flags[3];
-};
 
 // gradient with respect to x of W(|x - x_k|) at x = x_j, given the offset d = x_k - x_j
 inline Vec3 kernel_gradient(const Kernel &kernel, const Vec3 &d, double support)
@@ -48,46 +23,60 @@ inline Vec3 kernel_gradient(const Kernel &kernel, const Vec3 &d, double support)
   return (-kernel.deriv(r, support) / r) * d;
 }
 
-// Reciprocal condition number in the Frobenius norm, 3 / (|m| |m^-1|): 1 for a multiple of the
-// identity, between 1/kappa_2 and 3/kappa_2 otherwise, and like 1/kappa_2 invariant to
-// rotations and to the scale of m, at a fraction of the cost of an SVD. m^-1 comes from a
-// pivoted LU factorisation, which is backward stable: a cofactor inverse of a nearly singular
-// m can have a small norm. 0 if m is singular or not finite.
-inline double reciprocal_condition(const Mat3 &m)
+// The corrected gradient of particle j as a weighted least-squares fit. With the scalar weights
+//   w_k = V_k (-W'(rho_k) / rho_k) >= 0,   rho_k the kernel distance of partner k,
+// and the fit offsets D_k (projected onto the active directions), the gradient weights
+//   G_k = M^-1 w_k D_k,   M = sum_k w_k D_k D_k^T,
+// make F = sum_k d_k G_k^T the w-weighted least-squares fit of offsets d_k to D_k: exact for every
+// linear field, also at free surfaces and corners. The self weight -sum_k G_k is implied by that
+// difference form (see self_weight()). With rho_k = |D_k| this is the Bonet-Kulasegaram gradient
+// G_k = V_k L grad phi_k; the updated Lagrangian takes rho_k in a deformed metric.
+struct GradientFit {
+  double rcond = 0.0;            // reciprocal condition of M on the active directions, 0: singular
+  Mat3 moment = Mat3::Zero();    // M, zero on the held directions
+};
+
+inline GradientFit least_squares_gradient(const Kernel &kernel, double support,
+                                          const ActiveDims &active, int npartner,
+                                          const double *distances, const Vec3 *fit_offsets,
+                                          const double *volumes, Vec3 *gradients,
+                                          double *scalar_weights = nullptr)
 {
-  const double size = m.norm();
-  if (!(size > 0.0) || !std::isfinite(size)) return 0.0;
-  const double rcond = 3.0 / (size * Eigen::PartialPivLU<Mat3>(m).inverse().norm());
-  return std::isfinite(rcond) ? std::min(rcond, 1.0) : 0.0;
+  const Kernel at = kernel.at_support(support);
+  GradientFit fit;
+  for (int k = 0; k < npartner; ++k) {
+    const double r = distances[k];
+    // this order of operations keeps the total Lagrangian weights of earlier versions bitwise
+    const double radial = r > 0.0 ? -at.deriv(r, support) / r : 0.0;
+    if (scalar_weights) scalar_weights[k] = volumes[k] * radial;
+    gradients[k] = volumes[k] * (radial * fit_offsets[k]);
+    fit.moment.noalias() += gradients[k] * fit_offsets[k].transpose();
+  }
+  // the held block gets the rms singular value of the active one: it then changes neither
+  // the inverse on the active directions nor the condition number
+  const double scale = fit.moment.norm() / std::sqrt(double(active.count()));
+  if (!(scale > 0.0)) return fit;
+  const Mat3 padded = fit.moment + scale * active.held_identity();
+  fit.rcond = reciprocal_condition(padded);
+  if (fit.rcond <= 0.0) return fit;
+  const Mat3 correction = padded.inverse();
+  for (int k = 0; k < npartner; ++k) gradients[k] = correction * gradients[k];
+  return fit;
 }
 
-// Bonet-Kulasegaram corrected gradient at particle j with partners k != j:
-//   G_jk = V_k L_j grad phi_k(x_j),  L_j = [sum_k V_k grad phi_k(x_j) (x) (x_k - x_j)]^-1,
-// so that sum_k (u_k - u_j) G_jk is exact for linear u, also at free surfaces and corners.
-// The self weight G_jj = -sum_k G_jk is implied by that difference form (see self_weight()).
-// offsets[k] = x_k - x_j must already be projected onto the active directions.
-// Returns the reciprocal condition number of the correction matrix on the active directions
-// (independent of the units of the volumes); the weights are meaningless when it is near 0.
+// The Bonet-Kulasegaram gradient in one configuration: kernel distances |offsets[k]|, offsets
+// x_k - x_j projected onto the active directions. Returns the reciprocal condition number of
+// the correction matrix (independent of the units of the volumes); the weights are
+// meaningless when it is near 0.
 inline double corrected_gradient_weights(const Kernel &kernel, double support,
                                          const ActiveDims &active, int npartner,
                                          const Vec3 *offsets, const double *volumes, Vec3 *weights)
 {
-  const Kernel at = kernel.at_support(support);
-  Mat3 moment = Mat3::Zero();
-  for (int k = 0; k < npartner; ++k) {
-    weights[k] = volumes[k] * kernel_gradient(at, offsets[k], support);
-    moment.noalias() += weights[k] * offsets[k].transpose();
-  }
-  // the held block gets the rms singular value of the active one: it then changes neither
-  // the inverse on the active directions nor the condition number
-  const double scale = moment.norm() / std::sqrt(double(active.count()));
-  if (!(scale > 0.0)) return 0.0;
-  moment += scale * active.held_identity();
-  const double rcond = reciprocal_condition(moment);
-  if (rcond <= 0.0) return 0.0;
-  const Mat3 correction = moment.inverse();
-  for (int k = 0; k < npartner; ++k) weights[k] = correction * weights[k];
-  return rcond;
+  std::vector<double> distances(npartner);
+  for (int k = 0; k < npartner; ++k) distances[k] = offsets[k].norm();
+  return least_squares_gradient(kernel, support, active, npartner, distances.data(), offsets,
+                                volumes, weights)
+      .rcond;
 }
 
 inline Vec3 self_weight(int npartner, const Vec3 *weights)

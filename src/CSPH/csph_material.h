@@ -6,7 +6,7 @@
 #ifndef CSPH_MATERIAL_H
 #define CSPH_MATERIAL_H
 
-#include "csph_correction.h"
+#include "csph_linalg.h"
 
 #include <cmath>
 
@@ -46,6 +46,14 @@ struct Material {
   }
 
   Mat3 cauchy(const Mat3 &F) const { return first_piola(F) * F.transpose() / F.determinant(); }
+
+  // the modulus that scales the hourglass energy (csph_hourglass.h): the shear modulus, or
+  // the bulk modulus of a material without shear stiffness (the 1-D bar); both are the
+  // modulus of the slowest wave the material carries
+  double hourglass_modulus() const
+  {
+    return model == MaterialModel::NEO_HOOKEAN && mu > 0.0 ? mu : kappa;
+  }
 
   // small-strain P-wave modulus: wave speed c = sqrt(modulus / rho0)
   double wave_modulus() const

@@ -67,8 +67,7 @@ int FixCSPHDt::setmask()
 
 void FixCSPHDt::init()
 {
-  pair = dynamic_cast<PairCSPH *>(force->pair);
-  if (!pair) error->all(FLERR, Error::NOLASTLINE, "Fix csph/dt requires a csph pair style");
+  pair = PairCSPH::instance(lmp, "Fix csph/dt");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix csph/dt does not support run_style respa");
 }

@@ -19,6 +19,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_linalg.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -53,8 +54,8 @@ void FixCSPHIntegrate::init()
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix csph/integrate does not support run_style respa");
   reset_dt();
-  const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
-  for (int d = 0; d < 3; d++) moving[d] = pair ? pair->active_dims()[d] : true;
+  const PairCSPH *pair = PairCSPH::instance(lmp, "Fix csph/integrate");
+  for (int d = 0; d < 3; d++) moving[d] = pair->active_dims()[d];
   if (domain->dimension == 2) moving[2] = false;
 }
 
@@ -66,14 +67,14 @@ void FixCSPHIntegrate::init()
 void FixCSPHIntegrate::setup(int /*vflag*/)
 {
   // fix csph/dt sets the step itself, possibly after this setup
-  const auto *pair = dynamic_cast<PairCSPH *>(force->pair);
-  if (!pair || !modify->get_fix_by_style("^csph/dt").empty()) return;
+  if (!modify->get_fix_by_style("^csph/dt").empty()) return;
+  const PairCSPH *pair = PairCSPH::instance(lmp, "Fix csph/integrate");
   const double crossing = pair->wave_crossing_time(groupbit);
   if (crossing > 0.0 && update->dt > crossing && comm->me == 0)
     error->warning(FLERR,
                    "Fix csph/integrate: time step {:.4g} exceeds the wave crossing time "
                    "{:.4g} of the shortest partner distance (Courant factor {:.3g}); explicit "
-                   "CSPH is stable only up to about 1.5: reduce it or use fix csph/dt",
+                   "CSPH is stable only up to about 1.3: reduce it or use fix csph/dt",
                    update->dt, crossing, update->dt / crossing);
 }
 

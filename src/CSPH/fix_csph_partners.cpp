@@ -30,8 +30,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixCSPHPartners::FixCSPHPartners(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), history(nullptr),
-    built(0), maxpartner(1), nweight(3), with_history(0)
+    Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), value(nullptr),
+    built(0), maxpartner(1), nweight(3), nvalue(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix CSPH/PARTNERS command: internal fix, no arguments");
   restart_global = 1;
@@ -55,7 +55,7 @@ FixCSPHPartners::~FixCSPHPartners()
   memory->destroy(npartner);
   memory->destroy(partner);
   memory->destroy(weight);
-  memory->destroy(history);
+  memory->destroy(value);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -67,17 +67,17 @@ int FixCSPHPartners::setmask()
 
 /* ---------------------------------------------------------------------- */
 
-void FixCSPHPartners::configure(int weights_per_partner, bool with_reference_history)
+void FixCSPHPartners::configure(int weights_per_partner, int values_per_atom)
 {
-  if (weights_per_partner == nweight && int(with_reference_history) == with_history) return;
+  if (weights_per_partner == nweight && values_per_atom == nvalue) return;
   nweight = weights_per_partner;
-  with_history = with_reference_history;
+  nvalue = values_per_atom;
   built = 0;
   memory->destroy(weight);
-  memory->destroy(history);
+  memory->destroy(value);
   const int nmax = atom->nmax;
   memory->create(weight, nmax, nweight * maxpartner, "csph/partners:weight");
-  if (with_history) memory->create(history, nmax, 9, "csph/partners:history");
+  if (nvalue) memory->create(value, nmax, nvalue, "csph/partners:value");
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
   update_exchange_size();
 }
@@ -86,7 +86,7 @@ void FixCSPHPartners::configure(int weights_per_partner, bool with_reference_his
 
 void FixCSPHPartners::update_exchange_size()
 {
-  maxexchange = 1 + (1 + nweight) * maxpartner + 9 * with_history;
+  maxexchange = 1 + (1 + nweight) * maxpartner + nvalue;
 }
 
 /* ----------------------------------------------------------------------
@@ -104,7 +104,7 @@ void FixCSPHPartners::reserve(int n)
 void FixCSPHPartners::reallocate(int nmax, int newmax)
 {
   memory->grow(npartner, nmax, "csph/partners:npartner");
-  if (with_history) memory->grow(history, nmax, 9, "csph/partners:history");
+  if (nvalue) memory->grow(value, nmax, nvalue, "csph/partners:value");
   if (newmax == maxpartner) {
     memory->grow(partner, nmax, maxpartner, "csph/partners:partner");
     memory->grow(weight, nmax, nweight * maxpartner, "csph/partners:weight");
@@ -142,7 +142,7 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
   npartner[j] = npartner[i];
   std::memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
   std::memcpy(weight[j], weight[i], sizeof(double) * nweight * npartner[i]);
-  if (with_history) std::memcpy(history[j], history[i], sizeof(double) * 9);
+  if (nvalue) std::memcpy(value[j], value[i], sizeof(double) * nvalue);
 }
 
 /* ----------------------------------------------------------------------
@@ -152,19 +152,23 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
 void FixCSPHPartners::set_arrays(int i)
 {
   npartner[i] = 0;
-  reset_history(i);
+  for (int c = 0; c < nvalue; c++) value[i][c] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixCSPHPartners::reset_history(int i)
+double *FixCSPHPartners::set_partners(int i, int n, const tagint *ids)
 {
-  if (with_history)
-    for (int c = 0; c < 9; c++) history[i][c] = (c % 4 == 0) ? 1.0 : 0.0;
+  if (n > maxpartner)
+    error->one(FLERR, "Fix CSPH/PARTNERS: atom {} gets {} partners, more than the {} reserved",
+               atom->tag[i], n, maxpartner);
+  npartner[i] = n;
+  std::memcpy(partner[i], ids, sizeof(tagint) * n);
+  return weight[i];
 }
 
 /* ----------------------------------------------------------------------
-   record of one atom: count, then ID and weights per partner, then F_r
+   record of one atom: count, then ID and weights per partner, then its values
 ------------------------------------------------------------------------- */
 
 int FixCSPHPartners::pack_record(int i, double *buf)
@@ -175,8 +179,7 @@ int FixCSPHPartners::pack_record(int i, double *buf)
     buf[m++] = ubuf(partner[i][k]).d;
     for (int w = 0; w < nweight; w++) buf[m++] = weight[i][nweight * k + w];
   }
-  if (with_history)
-    for (int c = 0; c < 9; c++) buf[m++] = history[i][c];
+  for (int c = 0; c < nvalue; c++) buf[m++] = value[i][c];
   return m;
 }
 
@@ -193,8 +196,7 @@ int FixCSPHPartners::unpack_record(int i, const double *buf)
     partner[i][k] = (tagint) ubuf(buf[m++]).i;
     for (int w = 0; w < nweight; w++) weight[i][nweight * k + w] = buf[m++];
   }
-  if (with_history)
-    for (int c = 0; c < 9; c++) history[i][c] = buf[m++];
+  for (int c = 0; c < nvalue; c++) value[i][c] = buf[m++];
   return m;
 }
 
@@ -217,7 +219,7 @@ int FixCSPHPartners::unpack_exchange(int nlocal, double *buf)
 void FixCSPHPartners::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[4] = {double(built), double(maxpartner), double(nweight), double(with_history)};
+  double list[4] = {double(built), double(maxpartner), double(nweight), double(nvalue)};
   int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(double), 4, fp);
@@ -230,7 +232,7 @@ void FixCSPHPartners::write_restart(FILE *fp)
 void FixCSPHPartners::restart(char *buf)
 {
   const auto *list = (double *) buf;
-  configure(static_cast<int>(list[2]), static_cast<int>(list[3]) != 0);
+  configure(static_cast<int>(list[2]), static_cast<int>(list[3]));
   reserve(static_cast<int>(list[1]));
   built = static_cast<int>(list[0]);
 }
@@ -259,14 +261,14 @@ void FixCSPHPartners::unpack_restart(int nlocal, int nth)
 
 int FixCSPHPartners::size_restart(int i)
 {
-  return 2 + (1 + nweight) * npartner[i] + 9 * with_history;
+  return 2 + (1 + nweight) * npartner[i] + nvalue;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixCSPHPartners::maxsize_restart()
 {
-  return 2 + (1 + nweight) * maxpartner + 9 * with_history;
+  return 2 + (1 + nweight) * maxpartner + nvalue;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -276,5 +278,5 @@ double FixCSPHPartners::memory_usage()
   const double nmax = atom->nmax;
   return nmax *
       (sizeof(int) + maxpartner * (sizeof(tagint) + nweight * sizeof(double)) +
-       9.0 * with_history * sizeof(double));
+       double(nvalue) * sizeof(double));
 }

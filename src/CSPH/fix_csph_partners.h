@@ -24,30 +24,33 @@ FixStyle(CSPH/PARTNERS,FixCSPHPartners);
 
 namespace LAMMPS_NS {
 
-// Internal store of each particle's reference-configuration partners (by atom ID) and their
-// precomputed corrected-gradient weights. Created by the CSPH pair styles; carries the data
-// through migration and restart. It knows nothing about kernels: the pair style fills it.
+// Internal store of each particle's partners (by atom ID), a row of weights per partner and a
+// block of values per particle. Created by the CSPH pair styles; carries the data through
+// migration and restart. It knows nothing about what the numbers mean: CSPHStencil (the only
+// writer) defines the layout.
 class FixCSPHPartners : public Fix {
  public:
   FixCSPHPartners(class LAMMPS *, int, char **);
   ~FixCSPHPartners() override;
   int setmask() override;
 
-  // weights per partner, and whether each atom carries a reference deformation gradient F_r
-  // (updated Lagrangian); changing either discards the stored partners
-  void configure(int weights_per_partner, bool with_history);
+  // weights per partner and values per particle; changing either discards the stored partners
+  void configure(int weights_per_partner, int values_per_atom);
   int weights_per_partner() const { return nweight; }
+  int values_per_atom() const { return nvalue; }
   void reserve(int);
-  void reset_history(int);    // F_r = I
+  int capacity() const { return maxpartner; }
   void mark_built() { built = 1; }
   void mark_stale() { built = 0; }
   bool is_built() const { return built != 0; }
-  int capacity() const { return maxpartner; }
 
-  int *npartner;       // partners of each owned atom
-  tagint **partner;    // their atom IDs, ascending
-  double **weight;     // nweight weights per partner
-  double **history;    // F_r per atom, row-major, if configured (else nullptr)
+  int count(int i) const { return npartner[i]; }
+  const tagint *ids(int i) const { return partner[i]; }
+  const double *weights(int i) const { return weight[i]; }
+  const double *values(int i) const { return value ? value[i] : nullptr; }
+  double *values(int i) { return value ? value[i] : nullptr; }
+  // replaces the partners of owned atom i; returns its row of weights to fill
+  double *set_partners(int i, int n, const tagint *ids);
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -63,10 +66,14 @@ class FixCSPHPartners : public Fix {
   double memory_usage() override;
 
  private:
+  int *npartner;       // partners of each owned atom
+  tagint **partner;    // their atom IDs, ascending
+  double **weight;     // nweight weights per partner
+  double **value;      // nvalue values per atom
   int built;
   int maxpartner;
   int nweight;
-  int with_history;
+  int nvalue;
   void update_exchange_size();
   int pack_record(int, double *);
   int unpack_record(int, const double *);

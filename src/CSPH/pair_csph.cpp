@@ -19,41 +19,58 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "csph_cell_list.h"
+#include "csph_material.h"
 #include "csph_material_reader.h"
+#include "csph_stencil.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "neighbor.h"
 #include "update.h"
 
 #include <algorithm>
-#include <array>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 
 using namespace LAMMPS_NS;
-using CSPH::Vec3;
 
-// below this reciprocal condition number a correction matrix is treated as singular
-static constexpr double RCOND_MIN = 1.0e-8;
-// partners closer to the support radius than this fraction of it are left out
-static constexpr double SUPPORT_TIE = 1.0e-10;
-// below this one it is reported as ill-conditioned
-static constexpr double RCOND_WARN = 1.0e-4;
 static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
+// the hourglass coefficient alpha unless pair_style says otherwise: the weakest zero-energy
+// mode (wave vector pi/spacing along an axis) then oscillates at c_G/spacing, the top of the
+// unstabilised 1-D branch c sin(k spacing)/spacing (doc/src/pair_csph_tlsph.rst)
+static constexpr double DEFAULT_HOURGLASS = 0.25;
+// max over the Brillouin zone of the hourglass energy's symbol, n sum_k w_k |r_k|^2 / tr M, on
+// the lattices with support twice the spacing: 4 (line), 5.39 (square), 5.33 (hexagonal),
+// 5.93 (simple cubic), 5.91 (fcc); by active directions
+static constexpr double HOURGLASS_SYMBOL_MAX[4] = {0.0, 4.0, 5.4, 6.0};
+
+namespace {
+// what the stencil needs to know of the pair style's particles
+class PairClient : public CSPHStencilClient {
+ public:
+  explicit PairClient(PairCSPH &owner) : pair(owner) {}
+  bool member(int i) const override { return pair.member(i); }
+  double support(int j) const override { return pair.particle_support(j); }
+  double hourglass_stiffness(int j) const override { return pair.hourglass_stiffness(j); }
+  void eta_weights(int j, const CSPHBuiltRow &built, double *row) const override
+  {
+    pair.eta_weights(j, built, row);
+  }
+
+ private:
+  PairCSPH &pair;
+};
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
-    Pair(lmp), support_radius(nullptr), fix_partners(nullptr), defgrad(nullptr), fstd(nullptr),
-    qsum(nullptr), volume_at_update(nullptr), max_increment(0.0), comm_stage(COMM_GRADIENT),
-    nmax_state(0), partner_offset(nullptr), partner_index(nullptr), maxindex(0)
+    Pair(lmp), kernel(new CSPH::Kernel), active(new CSPH::ActiveDims), materials(nullptr),
+    support_radius(nullptr), hourglass(DEFAULT_HOURGLASS), fix_partners(nullptr), partners(nullptr),
+    client(nullptr), defgrad(nullptr), max_increment(0.0), track_increment(false), nmax_state(0),
+    eta_unit(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -72,19 +89,49 @@ PairCSPH::~PairCSPH()
     memory->destroy(cutsq);
     memory->destroy(support_radius);
   }
+  delete[] materials;
+  delete partners;
+  delete client;
+  delete kernel;
+  delete active;
   memory->destroy(defgrad);
-  memory->destroy(fstd);
-  memory->destroy(qsum);
-  memory->destroy(volume_at_update);
-  memory->destroy(partner_offset);
-  memory->destroy(partner_index);
+}
+
+/* ----------------------------------------------------------------------
+   the name of this style in messages, also as a sub-style of hybrid
+------------------------------------------------------------------------- */
+
+std::string PairCSPH::command() const
+{
+  const char *name = force->pair_match_ptr(const_cast<PairCSPH *>(this));
+  return fmt::format("Pair style {}", name ? name : force->pair_style);
+}
+
+/* ----------------------------------------------------------------------
+   whether pair_style hybrid has more than one csph sub-style: the first and
+   the second match differ (pair_match returns a single match for both)
+------------------------------------------------------------------------- */
+
+static bool several_csph_styles(Force *force)
+{
+  return force->pair_match("^csph/", 0, 1) != force->pair_match("^csph/", 0, 2);
 }
 
 /* ---------------------------------------------------------------------- */
 
-std::string PairCSPH::command() const
+PairCSPH *PairCSPH::instance(LAMMPS *lmp, const std::string &command)
 {
-  return fmt::format("Pair style {}", force->pair_style);
+  Force *force = lmp->force;
+  auto *pair = dynamic_cast<PairCSPH *>(force->pair_match("^csph/", 0));
+  if (pair) return pair;
+  if (several_csph_styles(force))
+    lmp->error->all(FLERR, Error::NOLASTLINE,
+                    "{} supports one csph pair style, found several sub-styles of {}", command,
+                    force->pair_style);
+  lmp->error->all(FLERR, Error::NOLASTLINE,
+                  "{} requires a csph pair style (alone or as a sub-style of pair_style hybrid)",
+                  command);
+  return nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -100,11 +147,26 @@ void PairCSPH::allocate()
     support_radius[i] = 0.0;
     for (int j = 0; j < n; j++) setflag[i][j] = 0;
   }
-  materials.assign(n, CSPH::Material());
+  delete[] materials;
+  materials = new CSPH::Material[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+const CSPH::Material &PairCSPH::material(int type) const
+{
+  return materials[type];
+}
+
+bool PairCSPH::member(int i) const
+{
+  const int t = atom->type[i];
+  return setflag[t][t] != 0;
 }
 
 /* ----------------------------------------------------------------------
    pair_style csph/... [kernel cubic|wendland] [active x|y|z|xy|xz|yz|xyz]
+                       [hourglass alpha] [keywords of the derived style]
 ------------------------------------------------------------------------- */
 
 void PairCSPH::settings(int narg, char **arg)
@@ -112,8 +174,12 @@ void PairCSPH::settings(int narg, char **arg)
   auto type = CSPH::KernelType::CUBIC_SPLINE;
   const bool three_d = domain->dimension == 3;
   bool flags[3] = {true, true, three_d};
+  hourglass = DEFAULT_HOURGLASS;
+  settings_given.clear();
+  reset_settings();
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
+    settings_given.push_back(key);
     if (iarg + 1 >= narg) error->all(FLERR, iarg, "{}: missing value after {}", command(), key);
     const std::string value = arg[iarg + 1];
     if (key == "kernel") {
@@ -125,24 +191,44 @@ void PairCSPH::settings(int narg, char **arg)
         error->all(FLERR, iarg + 1, "{}: unknown kernel {}; expected cubic or wendland", command(),
                    value);
     } else if (key == "active") {
-      bool valid =
-          !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
-      for (int d = 0; d < 3; d++) {
-        flags[d] = value.find("xyz"[d]) != std::string::npos;
-        if (std::count(value.begin(), value.end(), "xyz"[d]) > 1) valid = false;
-      }
-      if (!valid)
-        error->all(FLERR, iarg + 1, "{}: invalid active directions {}; expected {}", command(),
-                   value, three_d ? "x, y, z, xy, xz, yz or xyz" : "x, y or xy (2d simulation)");
+      parse_active(value, iarg + 1, flags);
+    } else if (key == "hourglass") {
+      hourglass = utils::numeric(FLERR, value, false, lmp);
+      if (!std::isfinite(hourglass) || hourglass < 0.0)
+        error->all(FLERR, iarg + 1, "{}: hourglass must be >= 0 and finite (0: off), got {}",
+                   command(), value);
     } else if (!parse_setting(key, value, iarg)) {
       error->all(FLERR, iarg, "{}: unknown keyword {}; expected {}", command(), key,
                  setting_keywords());
     }
   }
-  active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
-  kernel = CSPH::Kernel(type, active.count());
+  *active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
+  *kernel = CSPH::Kernel(type, active->count());
   // weights built with other settings are stale: rebuild them at the next run
   if (fix_partners) fix_partners->mark_stale();
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairCSPH::given(const std::string &keyword) const
+{
+  return std::find(settings_given.begin(), settings_given.end(), keyword) != settings_given.end();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::parse_active(const std::string &value, int iarg, bool flags[3])
+{
+  const bool three_d = domain->dimension == 3;
+  bool valid =
+      !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
+  for (int d = 0; d < 3; d++) {
+    flags[d] = value.find("xyz"[d]) != std::string::npos;
+    if (std::count(value.begin(), value.end(), "xyz"[d]) > 1) valid = false;
+  }
+  if (!valid)
+    error->all(FLERR, iarg, "{}: invalid active directions {}; expected {}", command(), value,
+               three_d ? "x, y, z, xy, xz, yz or xyz" : "x, y or xy (2d simulation)");
 }
 
 /* ----------------------------------------------------------------------
@@ -208,8 +294,12 @@ void PairCSPH::init_style()
                command());
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "{} requires an atom map, see atom_modify", command());
-  if (domain->dimension == 2 && active[2])
+  if (domain->dimension == 2 && (*active)[2])
     error->all(FLERR, "{}: z cannot be active in a 2d simulation", command());
+  // one partner store per run: a second csph sub-style of hybrid would share it
+  if (several_csph_styles(force))
+    error->all(FLERR, "{}: pair_style hybrid supports one csph sub-style, found several",
+               command());
 
   if (!fix_partners) {
     fix_partners = dynamic_cast<FixCSPHPartners *>(modify->get_fix_by_id(PARTNER_FIX_ID));
@@ -217,7 +307,11 @@ void PairCSPH::init_style()
       fix_partners = dynamic_cast<FixCSPHPartners *>(
           modify->add_fix(fmt::format("{} all CSPH/PARTNERS", PARTNER_FIX_ID)));
   }
-  fix_partners->configure(weights_per_partner(), has_history());
+  if (!partners) {
+    client = new PairClient(*this);
+    partners = new CSPHStencil(lmp, fix_partners, *kernel, *active, *client);
+  }
+  partners->set_layout(layout());
   // the minimum image of a reference offset must be unique
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   for (int d = 0; d < domain->dimension; d++)
@@ -230,9 +324,23 @@ void PairCSPH::init_style()
 
 /* ---------------------------------------------------------------------- */
 
+CSPHLayout PairCSPH::layout() const
+{
+  CSPHLayout rows;
+  rows.hourglass = hourglass > 0.0;
+  return rows;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairCSPH::particle_support(int j) const
 {
   return support_radius[atom->type[j]];
+}
+
+double PairCSPH::hourglass_stiffness(int j) const
+{
+  return hourglass * materials[atom->type[j]].hourglass_modulus();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -259,219 +367,26 @@ void PairCSPH::setup()
 {
   if (!fix_partners->is_built()) {
     reset_reference();
-    build_partners(atom->x0, atom->vfrac);
+    CSPHStencil::Source initial;
+    initial.search = initial.fit = atom->x0;
+    initial.minimum_image = true;
+    initial.volumes = atom->vfrac;
+    partners->build(initial, command());
   }
   grow_state();
 }
 
 /* ----------------------------------------------------------------------
-   partners of owned atom j among its candidates (local or ghost indices):
-   other atoms within its support radius in the configuration positions, in
-   ascending ID order so that every sum is independent of how atoms are spread
-   over processes. Reference positions x0 of ghosts are not shifted across
-   periodic boundaries (minimum_image); current ones are.
+   the modulus of the fastest wave: P-wave, or the hourglass energy's
+   stiffest mode (sum bound: omega^2 <= omega_TL^2 + symbol max alpha G/rho,
+   hence the maximum of the two moduli is within sqrt(2) of the frequency)
 ------------------------------------------------------------------------- */
 
-int PairCSPH::find_partners(int j, double **positions, const int *candidates, int ncandidate,
-                            bool minimum_image, std::vector<int> &found, std::vector<Vec3> &offsets)
+double PairCSPH::stiffest_modulus(int type) const
 {
-  const tagint *tag = atom->tag;
-  const double support = particle_support(j);
-  const bool held_directions = active.count() < 3;
-  inside_scratch.clear();
-  for (int c = 0; c < ncandidate; c++) {
-    const int k = candidates[c];
-    if (tag[k] == tag[j]) continue;
-    double delta[3] = {positions[k][0] - positions[j][0], positions[k][1] - positions[j][1],
-                       positions[k][2] - positions[j][2]};
-    if (minimum_image) domain->minimum_image(FLERR, delta);
-    const Vec3 offset(delta[0], delta[1], delta[2]);
-    const Vec3 in_plane = active.project(offset);
-    // lattice neighbours exactly at the support radius carry no kernel weight but would enter
-    // the unweighted moment of the Hessian correction depending on round-off: leave them out
-    if (in_plane.norm() >= support * (1.0 - SUPPORT_TIE)) continue;
-    if (held_directions && (offset - in_plane).norm() > 1.0e-8 * support)
-      error->one(FLERR,
-                 "{}: atoms {} and {} are offset by {} in a held direction: with the "
-                 "active keyword the body must be a single line or layer of particles",
-                 command(), tag[j], tag[k], (offset - in_plane).norm());
-    inside_scratch.push_back({tag[k], k, in_plane});
-  }
-  // ghost images of one atom share its ID: keep the one with the lowest index
-  const auto by_id = [](const Candidate &a, const Candidate &b) {
-    return a.id < b.id || (a.id == b.id && a.index < b.index);
-  };
-  std::sort(inside_scratch.begin(), inside_scratch.end(), by_id);
-  int count = 0;
-  for (size_t c = 0; c < inside_scratch.size(); c++) {
-    if (c > 0 && inside_scratch[c].id == inside_scratch[c - 1].id) continue;
-    found.push_back(inside_scratch[c].index);
-    offsets.push_back(inside_scratch[c].offset);
-    count++;
-  }
-  return count;
-}
-
-/* ----------------------------------------------------------------------
-   partners and weights of all owned atoms in the configuration positions with
-   the given per-atom volumes (owned and ghost). Candidates come from the
-   neighbor list when one is given (current positions, cutoff >= support),
-   else from bins over positions.
-------------------------------------------------------------------------- */
-
-void PairCSPH::build_partners(double **positions, const double *volumes, const NeighList *current)
-{
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-
-  // kept between builds: an update rebuilds lists of millions of entries
-  std::vector<int> &count = build_count, &partners = build_found;
-  std::vector<Vec3> &offsets = build_offsets;
-  count.assign(nlocal, 0);
-  partners.clear();
-  offsets.clear();
-  int mymax = 0;
-  std::vector<int> &candidates = build_candidates;
-  const auto collect = [&](int j, bool minimum_image) {
-    count[j] = find_partners(j, positions, candidates.data(), int(candidates.size()), minimum_image,
-                             partners, offsets);
-    mymax = std::max(mymax, count[j]);
-  };
-  if (current) {
-    for (int j = 0; j < nlocal; j++) {
-      const int *row = current->firstneigh[j];
-      candidates.resize(current->numneigh[j]);
-      for (int c = 0; c < current->numneigh[j]; c++) candidates[c] = row[c] & NEIGHMASK;
-      collect(j, false);
-    }
-  } else {
-    const int nall = nlocal + atom->nghost;
-    std::vector<std::array<double, 3>> points(nall);
-    for (int i = 0; i < nall; i++)
-      for (int d = 0; d < 3; d++) points[i][d] = positions[i][d];
-    const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
-                              domain->zperiodic != 0};
-    double bin = largest_support();
-    for (int j = 0; j < nlocal; j++) bin = std::max(bin, particle_support(j));
-    const CSPH::CellList cells(points, bin, periodic, domain->boxlo, domain->boxhi);
-    for (int j = 0; j < nlocal; j++) {
-      cells.near(points[j], candidates);
-      collect(j, true);
-    }
-  }
-  int maxpartner = 0;
-  MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
-  fix_partners->reserve(maxpartner);
-
-  double worst = 1.0;
-  tagint worst_atom = 0;
-  int poor = 0;
-  for (int j = 0, first = 0; j < nlocal; first += count[j], j++) {
-    const double rcond = store_partners(j, count[j], &partners[first], &offsets[first], volumes);
-    if (rcond >= RCOND_WARN) continue;
-    poor++;
-    if (rcond < worst) {
-      worst = rcond;
-      worst_atom = tag[j];
-    }
-  }
-  warn_ill_conditioned(poor, worst, worst_atom);
-  fix_partners->mark_built();
-}
-
-/* ----------------------------------------------------------------------
-   weights of owned atom j from its partners; returns the reciprocal
-   condition number of its correction matrix
-------------------------------------------------------------------------- */
-
-double PairCSPH::store_partners(int j, int n, const int *partners, const Vec3 *offsets,
-                                const double *all_volumes)
-{
-  const tagint *tag = atom->tag;
-  const double support = particle_support(j);
-  if (n == 0)
-    error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command(), tag[j],
-               support);
-  volume_scratch.resize(n);
-  weight_scratch.resize(n);
-  double *volumes = volume_scratch.data();
-  Vec3 *weights = weight_scratch.data();
-  for (int k = 0; k < n; k++) volumes[k] = all_volumes[partners[k]];
-  const double rcond =
-      CSPH::corrected_gradient_weights(kernel, support, active, n, offsets, volumes, weights);
-  if (rcond < RCOND_MIN)
-    error->one(FLERR,
-               "{}: gradient correction matrix of atom {} is singular (reciprocal "
-               "condition {:.3g}) with {} partners within support {}: the partners are too few "
-               "or lie on a line or plane; increase the support radius, or use the active "
-               "keyword for a 1-D or 2-D body",
-               command(), tag[j], rcond, n, support);
-  fix_partners->npartner[j] = n;
-  const int stride = fix_partners->weights_per_partner();
-  double *row = fix_partners->weight[j];
-  for (int k = 0; k < n; k++) {
-    fix_partners->partner[j][k] = tag[partners[k]];
-    for (int d = 0; d < 3; d++) row[stride * k + d] = weights[k][d];
-  }
-  if (stride > 3) extra_weights(j, support, n, partners, offsets, volumes, weights, row);
-  return rcond;
-}
-
-/* ----------------------------------------------------------------------
-   one warning for all processes: how many particles, and the worst one
-------------------------------------------------------------------------- */
-
-void PairCSPH::warn_ill_conditioned(int poor, double worst, tagint worst_atom) const
-{
-  int total = 0;
-  double global_worst = 1.0;
-  MPI_Allreduce(&poor, &total, 1, MPI_INT, MPI_SUM, world);
-  MPI_Allreduce(&worst, &global_worst, 1, MPI_DOUBLE, MPI_MIN, world);
-  tagint mine = worst == global_worst ? worst_atom : 0, atom_id = 0;
-  MPI_Allreduce(&mine, &atom_id, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  if (total > 0 && comm->me == 0)
-    error->warning(FLERR,
-                   "{}: {} particles have an ill-conditioned gradient correction (worst: atom "
-                   "{}, reciprocal condition {:.3g}): their gradients amplify round-off; check "
-                   "the particle layout or increase the support radius",
-                   command(), total, atom_id, global_worst);
-}
-
-/* ----------------------------------------------------------------------
-   map partner IDs to local indices; needed after every reneighboring
-------------------------------------------------------------------------- */
-
-void PairCSPH::refresh_partner_indices()
-{
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  memory->grow(partner_offset, nlocal + 1, "pair:partner_offset");
-  partner_offset[0] = 0;
-  for (int j = 0; j < nlocal; j++)
-    partner_offset[j + 1] = partner_offset[j] + fix_partners->npartner[j];
-  if (partner_offset[nlocal] > maxindex) {
-    maxindex = partner_offset[nlocal];
-    memory->grow(partner_index, maxindex, "pair:partner_index");
-  }
-  for (int j = 0; j < nlocal; j++) {
-    const int n = fix_partners->npartner[j];
-    if (n == 0)
-      error->one(FLERR,
-                 "{}: atom {} has no reference partners: atoms created after the first "
-                 "run are not part of the reference configuration",
-                 command(), tag[j]);
-    int *index = partner_index + partner_offset[j];
-    for (int k = 0; k < n; k++) {
-      const tagint id = fix_partners->partner[j][k];
-      const int m = atom->map(id);
-      if (m < 0)
-        error->one(FLERR,
-                   "{}: partner {} of atom {} is missing at step {}: it was deleted, or the "
-                   "body deformed beyond the ghost cutoff {}; raise it with comm_modify cutoff",
-                   command(), id, tag[j], update->ntimestep, comm->get_comm_cutoff());
-      index[k] = domain->closest_image(j, m);
-    }
-  }
+  const CSPH::Material &law = materials[type];
+  return std::max(law.wave_modulus(),
+                  HOURGLASS_SYMBOL_MAX[active->count()] * hourglass * law.hourglass_modulus());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -483,13 +398,13 @@ double PairCSPH::wave_crossing_time(int groupbit) const
   const int *type = atom->type;
   double local_min = DBL_MAX;
   for (int j = 0; j < atom->nlocal; j++) {
-    if (!(mask[j] & groupbit)) continue;
+    if (!(mask[j] & groupbit) || !member(j)) continue;
     const double density = atom->rmass[j] / atom->vfrac[j];
-    const double speed = std::sqrt(force->ftm2v * materials[type[j]].wave_modulus() / density);
-    const int *index = partner_indices(j);
+    const double speed = std::sqrt(force->ftm2v * stiffest_modulus(type[j]) / density);
+    const CSPHStencil::Row row = partners->row(j);
     double spacing_sq = DBL_MAX;
-    for (int k = 0; k < fix_partners->npartner[j]; k++) {
-      const double *xk = x[index[k]];
+    for (int k = 0; k < row.n; k++) {
+      const double *xk = x[row.index[k]];
       const double dx = xk[0] - x[j][0], dy = xk[1] - x[j][1], dz = xk[2] - x[j][2];
       spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
     }
@@ -507,18 +422,6 @@ void PairCSPH::grow_state()
   if (atom->nmax <= nmax_state) return;
   nmax_state = atom->nmax;
   memory->grow(defgrad, nmax_state, 9, "pair:defgrad");
-  if (weights_per_partner() > 3) {
-    memory->grow(fstd, nmax_state, 9, "pair:fstd");
-    memory->grow(qsum, nmax_state, 9, "pair:qsum");
-  }
-  if (has_history()) memory->grow(volume_at_update, nmax_state, "pair:volume_at_update");
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCSPH::set_rho(int i, double J) const
-{
-  atom->rho[i] = atom->rmass[i] / (J * atom->vfrac[i]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -569,8 +472,9 @@ void PairCSPH::read_restart(FILE *fp)
 
 void PairCSPH::write_restart_settings(FILE *fp)
 {
-  int values[4] = {static_cast<int>(kernel.type()), active[0], active[1], active[2]};
+  int values[4] = {static_cast<int>(kernel->type()), (*active)[0], (*active)[1], (*active)[2]};
   fwrite(values, sizeof(int), 4, fp);
+  fwrite(&hourglass, sizeof(double), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -578,10 +482,14 @@ void PairCSPH::write_restart_settings(FILE *fp)
 void PairCSPH::read_restart_settings(FILE *fp)
 {
   int values[4] = {0, 1, 1, 1};
-  if (comm->me == 0) utils::sfread(FLERR, values, sizeof(int), 4, fp, nullptr, error);
+  if (comm->me == 0) {
+    utils::sfread(FLERR, values, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, &hourglass, sizeof(double), 1, fp, nullptr, error);
+  }
   MPI_Bcast(values, 4, MPI_INT, 0, world);
-  active = CSPH::ActiveDims(values[1], values[2], values[3]);
-  kernel = CSPH::Kernel(static_cast<CSPH::KernelType>(values[0]), active.count());
+  MPI_Bcast(&hourglass, 1, MPI_DOUBLE, 0, world);
+  *active = CSPH::ActiveDims(values[1], values[2], values[3]);
+  *kernel = CSPH::Kernel(static_cast<CSPH::KernelType>(values[0]), active->count());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -590,8 +498,6 @@ double PairCSPH::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += 9.0 * nmax_state * sizeof(double);
-  if (fstd) bytes += 18.0 * nmax_state * sizeof(double);
-  if (volume_at_update) bytes += (double) nmax_state * sizeof(double);
-  bytes += (double) maxindex * sizeof(int) + (atom->nlocal + 1.0) * sizeof(int);
+  if (partners) bytes += partners->memory_usage();
   return bytes;
 }

@@ -16,17 +16,17 @@
 
 #include "pair.h"
 
-#include "csph_correction.h"
-#include "csph_material.h"
-
-#include <utility>
-#include <vector>
+namespace CSPH {
+class Kernel;
+class ActiveDims;
+struct Material;
+}    // namespace CSPH
 
 namespace LAMMPS_NS {
 
-// Shared base of the CSPH pair styles: kernel and active directions (pair_style arguments),
-// material law and support radius per atom type (pair_coeff), the reference partner store
-// and the map from partner IDs to local indices. Derived styles implement compute().
+// Shared base of the CSPH pair styles: kernel, active directions and hourglass control
+// (pair_style arguments), material law and support radius per atom type (pair_coeff), the
+// partner stencil, and the force pass. Derived styles implement compute().
 class PairCSPH : public Pair {
  public:
   PairCSPH(class LAMMPS *);
@@ -43,89 +43,72 @@ class PairCSPH : public Pair {
   void read_restart_settings(FILE *) override;
   double memory_usage() override;
 
+  // the CSPH pair style of this run, also as a sub-style of pair_style hybrid; errors name
+  // `command` when there is none or more than one
+  static PairCSPH *instance(class LAMMPS *, const std::string &command);
+
   // read access for computes and fixes
-  const CSPH::Material &material(int type) const { return materials[type]; }
+  const CSPH::Material &material(int type) const;
   double support(int type) const { return support_radius[type]; }
-  const CSPH::ActiveDims &active_dims() const { return active; }
-  class FixCSPHPartners *partner_store() const { return fix_partners; }
-  // local indices (closest image) of the partners of owned atom i, valid until reneighboring
-  const int *partner_indices(int i) const { return partner_index + partner_offset[i]; }
-  // min over the group of (shortest current partner distance / small-strain wave speed);
-  // 0 if the group is empty. Needs partner indices, i.e. a force evaluation since the last
-  // reneighboring.
+  const CSPH::ActiveDims &active_dims() const { return *active; }
+  const class CSPHStencil &stencil() const { return *partners; }
+  // atom i belongs to the body of this style: its type has CSPH coefficients
+  bool member(int i) const;
+  // min over the group's members of (shortest current partner distance / fastest wave speed,
+  // the stabilisation's stiffness included); 0 if the group has none. Needs partner indices,
+  // i.e. a force evaluation since the last reneighboring.
   double wave_crossing_time(int groupbit) const;
   // deformation gradient of owned atom i at the last force evaluation, row-major
   const double *deformation_gradient(int i) const { return defgrad[i]; }
 
+  // for the stencil: support radius of owned atom j, and alpha times its hourglass modulus
+  virtual double particle_support(int j) const;
+  double hourglass_stiffness(int j) const;
+  // for the stencil: the paper's stabilised weights of owned atom j (pair csph/ulsph eta)
+  virtual void eta_weights(int, const class CSPHBuiltRow &, double *) {}
+
  protected:
-  CSPH::Kernel kernel;
-  CSPH::ActiveDims active;
-  std::vector<CSPH::Material> materials;    // per atom type, index 0 unused
-  double *support_radius;                   // per atom type
+  CSPH::Kernel *kernel;
+  CSPH::ActiveDims *active;
+  CSPH::Material *materials;                  // per atom type, index 0 unused
+  double *support_radius;                     // per atom type
+  double hourglass;                           // hourglass coefficient alpha, 0: off
+  std::vector<std::string> settings_given;    // keywords of the last pair_style command
   class FixCSPHPartners *fix_partners;
-  double **defgrad;            // per owned atom, 9 values
-  double **fstd;               // stabilised: standard incremental gradient per atom (and ghost)
-  double **qsum;               // stabilised: sum_j s_jl S_j per atom (and ghost)
-  double *volume_at_update;    // updated Lagrangian: volume in the new reference
-  double max_increment;        // largest |f - I| in the last force pass on this process
-  int comm_stage;
+  class CSPHStencil *partners;
+  class CSPHStencilClient *client;
+  double **defgrad;        // per owned atom (and ghost, for updates), 9 values
+  double max_increment;    // largest deformation since the last update on this process
+  bool track_increment;    // compute max_increment (adaptive updates)
   int nmax_state;
 
-  template <bool HISTORY, bool STABILISED> void force_pass(int eflag, double eta);
-  void standard_gradients();
-  void stabilisation_forces(double eta);
-  CSPH::Mat3 incremental_gradient(int j, bool stabilised, double eta) const;
-
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
-  int pack_reverse_comm(int, int, double *) override;
-  void unpack_reverse_comm(int, int *, double *) override;
-
   std::string command() const;
-  // hooks for derived styles: extra pair_style keywords, weights and per-atom history
+  // hooks for derived styles: extra pair_style keywords and what the partner store holds
   virtual bool parse_setting(const std::string &, const std::string &, int) { return false; }
-  virtual std::string setting_keywords() const { return "kernel or active"; }
-  virtual int weights_per_partner() const { return 3; }
-  virtual bool has_history() const { return false; }
-  // fills weights 3.. of the row of owned atom j from its partners (local indices), their
-  // offsets and volumes, and the gradient weights
-  virtual void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
-                             const CSPH::Vec3 *, double *)
-  {
-  }
+  virtual std::string setting_keywords() const { return "kernel, active or hourglass"; }
+  virtual void reset_settings() {}
+  bool given(const std::string &keyword) const;
+  virtual struct CSPHLayout layout() const;
+  // modulus of the fastest wave of a type, the stabilisation's stiffness included
+  virtual double stiffest_modulus(int type) const;
   // called before the partners are built in the initial configuration x0
   virtual void reset_reference() {}
-  // support radius of owned atom j when its partners are built
-  virtual double particle_support(int j) const;
+  virtual void grow_state();
   double largest_support() const;
-  void build_partners(double **positions, const double *volumes,
-                      const class NeighList *current = nullptr);
-  void refresh_partner_indices();
-  void grow_state();
-  enum CommStage { COMM_GRADIENT, COMM_VOLUME };
-  void set_rho(int i, double J) const;
+
+  // the per-step pass: F (= f F_r with HISTORY), stress and energy of every member, and the
+  // pair forces; ETA adds the paper's stabilisation, HOURGLASS the penalty
+  template <bool HISTORY, bool ETA, bool HOURGLASS> void force_pass(int eflag);
+  void stabilisation_force_pass(double eta);
+  // f_j at the current positions with the current stencil (eta-stabilised if so built)
+  void current_gradient(int j, double *f_rows);
+  class CSPHEtaStabilisation *eta_unit;    // set by pair csph/ulsph with eta > 0
 
  private:
-  int *partner_offset;    // per owned atom, into partner_index
-  int *partner_index;
-  int maxindex;
-
   void allocate();
-  double store_partners(int, int, const int *, const CSPH::Vec3 *, const double *);
-  void warn_ill_conditioned(int, double, tagint) const;
-  int find_partners(int, double **, const int *, int, bool, std::vector<int> &,
-                    std::vector<CSPH::Vec3> &);
-  // per-atom scratch of the partner build, kept to avoid allocations per atom
-  struct Candidate {
-    tagint id;
-    int index;
-    CSPH::Vec3 offset;
-  };
-  std::vector<Candidate> inside_scratch;
-  std::vector<int> build_count, build_found, build_candidates;
-  std::vector<CSPH::Vec3> build_offsets;
-  std::vector<double> volume_scratch;
-  std::vector<CSPH::Vec3> weight_scratch;
+  void parse_active(const std::string &, int, bool[3]);
+  std::vector<double> offset_scratch;    // partner offsets of the particle in the pass
+  void scatter(int j, const double *stress, int weights_at, bool bonds, const double *offsets);
 };
 
 }    // namespace LAMMPS_NS

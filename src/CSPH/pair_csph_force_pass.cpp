@@ -16,89 +16,109 @@
 ------------------------------------------------------------------------- */
 
 // The per-step force computation shared by the CSPH pair styles. HISTORY multiplies the
-// incremental gradient by each particle's reference deformation F_r (updated Lagrangian);
-// STABILISED adds the eta-stabilisation (Vidal, Bonet & Huerta 2007). Both are template
-// parameters so that a scene pays only for what it asks for.
+// incremental gradient by each particle's reference deformation F_r (incremental updated
+// Lagrangian); ETA adds the stabilisation of Vidal, Bonet & Huerta (2007); HOURGLASS the
+// variational hourglass penalty (csph_hourglass.h). All are template parameters so that a
+// scene pays only for what it asks for.
 
 #include "pair_csph.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_eta_stabilisation.h"
+#include "csph_hourglass.h"
+#include "csph_material.h"
 #include "error.h"
-#include "fix_csph_partners.h"
 #include "update.h"
+
+#include <vector>
 
 using namespace LAMMPS_NS;
 using CSPH::Mat3;
 using CSPH::Vec3;
-
-using CSPH::RowMajor3;
-using MapRow = Eigen::Map<RowMajor3>;
-using ConstMapRow = Eigen::Map<const RowMajor3>;
-
-// position of the stabilised weights w_jk and s_jk in a partner's row of weights
-static constexpr int W_AT = 3, S_AT = 6;
+using MapRow = Eigen::Map<CSPH::RowMajor3>;
+using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
 
 /* ----------------------------------------------------------------------
-   f_j = sum_k (x_k - x_j) (x) w_jk [- eta sum_k s_jk (fstd_k - fstd_j)],
-   the identity in held directions; w = g unless stabilised
+   deformation since the last reference update: |f - I| for the incremental
+   gradient, |F m^-1 - I| with the inverse metric m^-1 of the update else
 ------------------------------------------------------------------------- */
 
-Mat3 PairCSPH::incremental_gradient(int j, bool stabilised, double eta) const
+static double increment(const CSPHStencil &stencil, int j, const Mat3 &f, const Mat3 &F)
 {
-  double **x = atom->x;
-  const int n = fix_partners->npartner[j];
-  const int stride = fix_partners->weights_per_partner();
-  const int *index = partner_indices(j);
-  const double *row = fix_partners->weight[j];
+  const CSPHLayout &rows = stencil.layout();
+  if (rows.history) return (f - Mat3::Identity()).norm();
+  return (F * ConstMapRow(stencil.values(j) + rows.metric_values()) - Mat3::Identity()).norm();
+}
+
+/* ----------------------------------------------------------------------
+   f_j = sum_k d_k (x) g_jk with d_k = x_k - x_j in the active directions and
+   the identity in held ones; the d_k are kept in `offsets` (3 x n)
+------------------------------------------------------------------------- */
+
+static Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
+                        const CSPH::ActiveDims &active, double *offset_values)
+{
+  Eigen::Map<Eigen::Matrix3Xd> offsets(offset_values, 3, row.n);
   const Vec3 moving = active.project(Vec3::Ones());
   const Vec3 xj = Vec3::Map(x[j]);
-  const int w_at = stabilised ? W_AT : 0;
   Mat3 f = active.held_identity();
-  for (int k = 0; k < n; k++) {
-    const Vec3 offset = (Vec3::Map(x[index[k]]) - xj).cwiseProduct(moving);
-    f.noalias() += offset * Vec3::Map(row + stride * k + w_at).transpose();
-  }
-  if (stabilised) {
-    const ConstMapRow own(fstd[j]);
-    for (int k = 0; k < n; k++)
-      f.noalias() -= (eta * row[stride * k + S_AT]) * (ConstMapRow(fstd[index[k]]) - own);
+  for (int k = 0; k < row.n; k++) {
+    offsets.col(k) = (Vec3::Map(x[row.index[k]]) - xj).cwiseProduct(moving);
+    f.noalias() += offsets.col(k) * Vec3::Map(row.gradient(k) + weights_at).transpose();
   }
   return f;
 }
 
 /* ----------------------------------------------------------------------
-   one pass per owned particle j: its deformation, stress and energy, then
-   the pair forces -/+ S_j w_jk on partner k and on j (ghost forces are summed
-   back by reverse communication), so linear momentum is conserved exactly;
-   stabilised: also the sums Q_l = sum_j s_jl S_j for stabilisation_forces()
+   sum_k c w_k |d_k|^2, for the hourglass energy
 ------------------------------------------------------------------------- */
 
-template <bool HISTORY, bool STABILISED> void PairCSPH::force_pass(int eflag, double eta)
+static double scaled_squares(const CSPHStencil::Row &row, int at, const double *offset_values)
 {
-  double **x = atom->x;
-  double **f = atom->f;
+  double sum = 0.0;
+  for (int k = 0; k < row.n; k++)
+    sum += row.weight(k, at) * Vec3::Map(offset_values + 3 * k).squaredNorm();
+  return sum;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPH::current_gradient(int j, double *f_rows)
+{
+  const CSPHLayout &rows = partners->layout();
+  const CSPHStencil::Row row = partners->row(j);
+  offset_scratch.resize(3 * row.n);
+  Mat3 f = gradient_of(row, atom->x, j, rows.eta ? rows.eta_weights() : CSPHLayout::GRADIENT,
+                       *active, offset_scratch.data());
+  if (rows.eta) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
+  MapRow{f_rows} = f;
+}
+
+/* ----------------------------------------------------------------------
+   one pass per owned member j: f_j, F (= f_j F_r with HISTORY), stress and
+   energy, then the pair forces -/+ (S_j g_jk [+ c w_jk d_k]) on partner k and
+   on j (ghost forces are summed back by reverse communication), so linear
+   momentum is conserved exactly
+------------------------------------------------------------------------- */
+
+template <bool HISTORY, bool ETA, bool HOURGLASS> void PairCSPH::force_pass(int eflag)
+{
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
-  const int nlocal = atom->nlocal;
-  const int stride = fix_partners->weights_per_partner();
-  const int w_at = STABILISED ? W_AT : 0;
-  const bool tally_virial = vflag_global || vflag_atom;
-  if (STABILISED)
-    for (int i = 0; i < nlocal + atom->nghost; i++) MapRow(qsum[i]).setZero();
+  const CSPHLayout &rows = partners->layout();
+  const int grad_at = ETA ? rows.eta_weights() : CSPHLayout::GRADIENT;
   max_increment = 0.0;
 
-  for (int j = 0; j < nlocal; j++) {
-    const int n = fix_partners->npartner[j];
-    const int *index = partner_indices(j);
-    const double *row = fix_partners->weight[j];
-
-    const Mat3 increment = incremental_gradient(j, STABILISED, eta);
-    Mat3 F = increment;
-    if (HISTORY) {
-      F = increment * ConstMapRow(fix_partners->history[j]);
-      max_increment = std::max(max_increment, (increment - Mat3::Identity()).norm());
-    }
+  for (int j = 0; j < atom->nlocal; j++) {
+    const CSPHStencil::Row row = partners->row(j);
+    if (row.n == 0) continue;
+    offset_scratch.resize(3 * row.n);
+    Mat3 f = gradient_of(row, atom->x, j, grad_at, *active, offset_scratch.data());
+    if (ETA) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
+    const double *values = partners->values(j);
+    const Mat3 F = HISTORY ? Mat3(f * ConstMapRow(values + rows.history_values())) : f;
+    if (track_increment) max_increment = std::max(max_increment, increment(*partners, j, f, F));
     const double J = F.determinant();
     if (!(J > 0.0))
       error->one(FLERR,
@@ -106,130 +126,73 @@ template <bool HISTORY, bool STABILISED> void PairCSPH::force_pass(int eflag, do
                  "time step or the loading",
                  command(), atom->tag[j], J, update->ntimestep);
     MapRow{defgrad[j]} = F;
-    set_rho(j, J);
+    atom->rho[j] = atom->rmass[j] / (J * vfrac[j]);
 
     const CSPH::Material &law = materials[type[j]];
     // V0 P F_r^T = V_r P_r: the stress that the incremental weights act on
     Mat3 stress = vfrac[j] * law.first_piola(F);
-    if (HISTORY) stress = stress * ConstMapRow(fix_partners->history[j]).transpose();
-    if (eflag) {
-      const double energy = vfrac[j] * law.energy_density(F);
-      if (eflag_global) eng_vdwl += energy;
-      if (eflag_atom) eatom[j] += energy;
+    if (HISTORY) stress = stress * ConstMapRow(values + rows.history_values()).transpose();
+    double energy = eflag ? vfrac[j] * law.energy_density(F) : 0.0;
+    if (HOURGLASS) {
+      const ConstMapRow scaled_moment(values + CSPHLayout::SCALED_MOMENT);
+      stress += CSPH::hourglass_stress(f, scaled_moment);
+      if (eflag)
+        energy += CSPH::hourglass_energy(
+            scaled_squares(row, rows.hourglass_weight(), offset_scratch.data()), f, scaled_moment);
     }
-    if (STABILISED) {
-      double self = 0.0;
-      for (int k = 0; k < n; k++) {
-        const double s = row[stride * k + S_AT];
-        MapRow(qsum[index[k]]) += s * stress;
-        self -= s;
-      }
-      MapRow(qsum[j]) += self * stress;
-    }
-    for (int k = 0; k < n; k++) {
-      const int m = index[k];
-      const Vec3 force = stress * Vec3::Map(row + stride * k + w_at);
-      for (int d = 0; d < 3; d++) {
-        f[m][d] -= force[d];
-        f[j][d] += force[d];
-      }
-      if (tally_virial)
-        ev_tally_xyz(j, m, nlocal, 1, 0.0, 0.0, force[0], force[1], force[2], x[j][0] - x[m][0],
-                     x[j][1] - x[m][1], x[j][2] - x[m][2]);
-    }
+    if (eflag_global) eng_vdwl += energy;
+    if (eflag_atom) eatom[j] += energy;
+    if (ETA) eta_unit->accumulate(j, row, rows.eta_weights(), stress);
+    scatter(j, stress.data(), grad_at, HOURGLASS, offset_scratch.data());
   }
 }
 
-template void PairCSPH::force_pass<false, false>(int, double);
-template void PairCSPH::force_pass<true, false>(int, double);
-template void PairCSPH::force_pass<true, true>(int, double);
+template void PairCSPH::force_pass<false, false, false>(int);
+template void PairCSPH::force_pass<false, false, true>(int);
+template void PairCSPH::force_pass<true, false, false>(int);
+template void PairCSPH::force_pass<true, false, true>(int);
+template void PairCSPH::force_pass<true, true, false>(int);
 
 /* ----------------------------------------------------------------------
-   standard incremental gradient of the owned particles and their ghosts, for
-   the stabilised gradient of their partners
+   the pair forces of owned member j: p_k = S g_k [+ c w_k d_k] with the
+   weights g_k at `weights_at` (S column-major); -p_k on partner k, +p_k on j
 ------------------------------------------------------------------------- */
 
-void PairCSPH::standard_gradients()
-{
-  for (int l = 0; l < atom->nlocal; l++) MapRow{fstd[l]} = incremental_gradient(l, false, 0.0);
-  comm_stage = COMM_GRADIENT;
-  comm->forward_comm(this, 9);
-}
-
-/* ----------------------------------------------------------------------
-   the forces -eta sum_l Q_l g_li, as pairs +/- eta Q_l g_lk on k and l;
-   needs the complete Q of the owned particles (reverse-communicated)
-------------------------------------------------------------------------- */
-
-void PairCSPH::stabilisation_forces(double eta)
+void PairCSPH::scatter(int j, const double *stress_values, int weights_at, bool bonds,
+                       const double *offset_values)
 {
   double **x = atom->x;
   double **f = atom->f;
   const int nlocal = atom->nlocal;
-  const int stride = fix_partners->weights_per_partner();
   const bool tally_virial = vflag_global || vflag_atom;
-  for (int l = 0; l < nlocal; l++) {
-    const int n = fix_partners->npartner[l];
-    const int *index = partner_indices(l);
-    const double *row = fix_partners->weight[l];
-    const Mat3 sum = eta * ConstMapRow(qsum[l]);
-    for (int k = 0; k < n; k++) {
-      const int m = index[k];
-      const Vec3 force = sum * Vec3::Map(row + stride * k);
-      for (int d = 0; d < 3; d++) {
-        f[m][d] += force[d];
-        f[l][d] -= force[d];
-      }
-      if (tally_virial)
-        ev_tally_xyz(l, m, nlocal, 1, 0.0, 0.0, -force[0], -force[1], -force[2], x[l][0] - x[m][0],
-                     x[l][1] - x[m][1], x[l][2] - x[m][2]);
+  const CSPHStencil::Row row = partners->row(j);
+  const int bond_at = partners->layout().hourglass_weight();
+  const Eigen::Map<const Mat3> stress(stress_values);
+  for (int k = 0; k < row.n; k++) {
+    const int m = row.index[k];
+    Vec3 force = stress * Vec3::Map(row.gradient(k) + weights_at);
+    if (bonds) force += row.weight(k, bond_at) * Vec3::Map(offset_values + 3 * k);
+    for (int d = 0; d < 3; d++) {
+      f[m][d] -= force[d];
+      f[j][d] += force[d];
     }
+    if (tally_virial)
+      ev_tally_xyz(j, m, nlocal, 1, 0.0, 0.0, force[0], force[1], force[2], x[j][0] - x[m][0],
+                   x[j][1] - x[m][1], x[j][2] - x[m][2]);
   }
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the paper's stabilisation forces -eta sum_l Q_l g_li, as pairs +/- eta
+   Q_l g_lk on k and l; needs the complete Q of the owned particles
+   (reverse-communicated)
+------------------------------------------------------------------------- */
 
-int PairCSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+void PairCSPH::stabilisation_force_pass(double eta)
 {
-  int m = 0;
-  for (int i = 0; i < n; i++) {
-    const int j = list[i];
-    if (comm_stage == COMM_VOLUME)
-      buf[m++] = volume_at_update[j];
-    else
-      for (int c = 0; c < 9; c++) buf[m++] = fstd[j][c];
+  for (int l = 0; l < atom->nlocal; l++) {
+    if (partners->count(l) == 0) continue;
+    const Mat3 sum = -eta * ConstMapRow(eta_unit->sum(l));
+    scatter(l, sum.data(), CSPHLayout::GRADIENT, false, nullptr);
   }
-  return m;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCSPH::unpack_forward_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    if (comm_stage == COMM_VOLUME)
-      volume_at_update[i] = buf[m++];
-    else
-      for (int c = 0; c < 9; c++) fstd[i][c] = buf[m++];
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-int PairCSPH::pack_reverse_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 9; c++) buf[m++] = qsum[i][c];
-  return m;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCSPH::unpack_reverse_comm(int n, int *list, double *buf)
-{
-  int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int c = 0; c < 9; c++) qsum[list[i]][c] += buf[m++];
 }

@@ -17,6 +17,7 @@
 
 #include "pair_csph_tlsph.h"
 
+#include "csph_stencil.h"
 #include "neighbor.h"
 
 using namespace LAMMPS_NS;
@@ -30,8 +31,11 @@ PairCSPHTLSPH::PairCSPHTLSPH(LAMMPS *lmp) : PairCSPH(lmp) {}
 void PairCSPHTLSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (neighbor->ago == 0) refresh_partner_indices();
+  if (neighbor->ago == 0) partners->refresh_indices(command());
   grow_state();
-  force_pass<false, false>(eflag, 0.0);
+  if (hourglass > 0.0)
+    force_pass<false, false, true>(eflag);
+  else
+    force_pass<false, false, false>(eflag);
   if (vflag_fdotr) virial_fdotr_compute();
 }

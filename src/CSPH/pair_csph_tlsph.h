@@ -25,7 +25,8 @@ PairStyle(csph/tlsph,PairCSPHTLSPH);
 namespace LAMMPS_NS {
 
 // Total Lagrangian CSPH: corrected gradients built once in the reference configuration,
-// F_j = sum_k (x_k - x_j) (x) G_jk and internal forces T_i = sum_j V0_j P(F_j) G_ji.
+// F_j = sum_k (x_k - x_j) (x) G_jk and internal forces T_i = sum_j V0_j P(F_j) G_ji, with the
+// variational hourglass energy of csph_hourglass.h unless "hourglass 0".
 class PairCSPHTLSPH : public PairCSPH {
  public:
   PairCSPHTLSPH(class LAMMPS *);

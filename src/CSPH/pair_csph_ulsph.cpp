@@ -19,28 +19,36 @@
 
 #include "atom.h"
 #include "comm.h"
-#include "csph_hessian.h"
-#include "domain.h"
+#include "csph_eta_stabilisation.h"
+#include "csph_material.h"
+#include "csph_stencil.h"
 #include "error.h"
 #include "fix_csph_partners.h"
+#include "memory.h"
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
 
 #include <cmath>
-#include <vector>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using CSPH::Mat3;
-using CSPH::Vec3;
+using MapRow = Eigen::Map<CSPH::RowMajor3>;
+using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
 
-using CSPH::RowMajor3;
+// the largest principal log-stretch since its last rebuild past which a particle's row is
+// rebuilt (gradient direct): ln 2, partner spacings doubled or halved
+static constexpr double DEFAULT_DISTORTION = 0.6931471805599453;
 
 /* ---------------------------------------------------------------------- */
 
 PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
-    PairCSPH(lmp), update_every(20), adaptive(0.0), eta(0.0), hscale(1.0), local_frame(false),
-    scale_support(false), last_update(0), updates_this_run(0), largest_increment(0.0)
+    PairCSPH(lmp), update_every(20), adaptive(0.0), distortion(DEFAULT_DISTORTION),
+    incremental(false), scale_support(false), eta_form(nullptr), last_update(0),
+    updates_this_run(0), rebuilt_this_run(0), updates_total(0.0), rebuilt_total(0.0),
+    largest_increment(0.0), volume_at_update(nullptr), metric(nullptr), rebuild(nullptr),
+    nmax_update(0), comm_stage(COMM_VOLUME)
 {
   comm_forward = 9;
   comm_reverse = 9;
@@ -48,19 +56,32 @@ PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
 
 /* ---------------------------------------------------------------------- */
 
-void PairCSPHULSPH::settings(int narg, char **arg)
+PairCSPHULSPH::~PairCSPHULSPH()
+{
+  delete eta_form;
+  memory->destroy(volume_at_update);
+  memory->destroy(metric);
+  memory->destroy(rebuild);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::reset_settings()
 {
   update_every = 20;
   adaptive = 0.0;
-  eta = 0.0;
-  hscale = 1.0;
-  local_frame = false;
+  distortion = DEFAULT_DISTORTION;
+  incremental = false;
   scale_support = false;
-  PairCSPH::settings(narg, arg);
+  if (!eta_form) eta_form = new CSPHEtaStabilisation(lmp, *kernel, *active);
+  eta_form->eta = 0.0;
+  eta_form->hscale = 1.0;
+  eta_form->local_frame = false;
 }
 
 /* ----------------------------------------------------------------------
-   update N, adaptive threshold, eta value, hscale value
+   update N, gradient direct|incremental, distortion d, adaptive tol,
+   eta value, hscale value, hframe lab|local, scale_support yes|no
 ------------------------------------------------------------------------- */
 
 bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &value, int iarg)
@@ -70,28 +91,30 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
     if (update_every < 0)
       error->all(FLERR, iarg + 1, "{}: update interval must be >= 0 (0: none), got {}", command(),
                  value);
-    return true;
-  }
-  if (key == "hframe") {
+  } else if (key == "gradient") {
+    if (value != "direct" && value != "incremental")
+      error->all(FLERR, iarg + 1, "{}: unknown gradient {}; expected direct or incremental",
+                 command(), value);
+    incremental = value == "incremental";
+  } else if (key == "hframe") {
     if (value != "lab" && value != "local")
       error->all(FLERR, iarg + 1, "{}: unknown hframe {}; expected lab or local", command(), value);
-    local_frame = value == "local";
-    return true;
-  }
-  if (key == "scale_support") {
+    eta_form->local_frame = value == "local";
+  } else if (key == "scale_support") {
     scale_support = utils::logical(FLERR, value, false, lmp) != 0;
-    return true;
+  } else {
+    double *target = nullptr;
+    if (key == "adaptive") target = &adaptive;
+    if (key == "distortion") target = &distortion;
+    if (key == "eta") target = &eta_form->eta;
+    if (key == "hscale") target = &eta_form->hscale;
+    if (!target) return false;
+    *target = utils::numeric(FLERR, value, false, lmp);
+    const bool positive_required = key == "hscale";
+    if (!std::isfinite(*target) || *target < 0.0 || (positive_required && *target == 0.0))
+      error->all(FLERR, iarg + 1, "{}: {} must be {} and finite, got {}", command(), key,
+                 positive_required ? "positive" : ">= 0", value);
   }
-  double *target = nullptr;
-  if (key == "adaptive") target = &adaptive;
-  if (key == "eta") target = &eta;
-  if (key == "hscale") target = &hscale;
-  if (!target) return false;
-  *target = utils::numeric(FLERR, value, false, lmp);
-  const bool positive_required = key == "hscale";
-  if (!std::isfinite(*target) || *target < 0.0 || (positive_required && *target == 0.0))
-    error->all(FLERR, iarg + 1, "{}: {} must be {} and finite, got {}", command(), key,
-               positive_required ? "positive" : ">= 0", value);
   return true;
 }
 
@@ -99,112 +122,89 @@ bool PairCSPHULSPH::parse_setting(const std::string &key, const std::string &val
 
 std::string PairCSPHULSPH::setting_keywords() const
 {
-  return "kernel, active, update, adaptive, eta, hscale, hframe or scale_support";
+  return "kernel, active, hourglass, update, gradient, distortion, adaptive, eta, hscale, "
+         "hframe or scale_support";
 }
 
 /* ----------------------------------------------------------------------
-   stabilised weights w_jk = g_jk + eta Hhat_jk h and s_jk = g_jk . h
+   keywords that belong to one form, and the two stabilisations, exclude
+   each other; eta without an explicit hourglass turns the penalty off
 ------------------------------------------------------------------------- */
 
-void PairCSPHULSPH::extra_weights(int j, double support, int n, const int *partners,
-                                  const Vec3 *offsets, const double *volumes, const Vec3 *gradient,
-                                  double *row)
+void PairCSPHULSPH::check_settings() const
 {
-  const Vec3 h = stabilisation_vector(j, support, n, partners);
-  hessian_scratch.resize(n);
-  Vec3 *hessian_h = hessian_scratch.data();
-  const double rcond =
-      CSPH::corrected_hessian_times(kernel, support, active, n, offsets, volumes, h, hessian_h);
-  if (rcond <= 0.0)
-    error->one(FLERR, "{}: the second-moment matrix of the partners of atom {} is singular",
-               command(), atom->tag[j]);
-  const int stride = weights_per_partner();
-  for (int k = 0; k < n; k++) {
-    const CSPH::StabilisedWeights sw = CSPH::stabilised_weights(gradient[k], hessian_h[k], h, eta);
-    for (int d = 0; d < 3; d++) row[stride * k + 3 + d] = sw.w[d];
-    row[stride * k + 6] = sw.s;
-  }
+  const double eta = eta_form->eta;
+  for (const char *key : {"eta", "adaptive", "scale_support", "hscale", "hframe"})
+    if (!incremental && given(key))
+      error->all(FLERR,
+                 "{}: {} belongs to gradient incremental (the paper's F = f F_r); the default "
+                 "gradient direct updates by distortion",
+                 command(), key);
+  if (incremental && given("distortion"))
+    error->all(FLERR, "{}: distortion belongs to gradient direct, not incremental", command());
+  for (const char *key : {"hscale", "hframe"})
+    if (eta == 0.0 && given(key))
+      error->all(FLERR, "{}: {} sets the eta stabilisation, which is off (eta 0)", command(), key);
+  if (eta > 0.0 && hourglass > 0.0 && given("hourglass"))
+    error->all(FLERR,
+               "{}: eta and hourglass are alternative stabilisations; use hourglass 0 with eta",
+               command());
+}
+
+/* ---------------------------------------------------------------------- */
+
+CSPHLayout PairCSPHULSPH::layout() const
+{
+  CSPHLayout rows = PairCSPH::layout();
+  rows.eta = incremental && eta_form->eta > 0.0;
+  rows.hourglass = rows.hourglass && !rows.eta;
+  rows.history = incremental;
+  rows.metric = !incremental;
+  return rows;
 }
 
 /* ----------------------------------------------------------------------
-   h = hscale R/2 (e1 + e2 + e3) with e_i the laboratory axes (the paper's
-   reading), or (hframe local) a frame of atom j's partners in the initial
-   configuration X, turned with the rotation of F_r: e1 towards the nearest
-   partner, e2 towards the nearest one more than 60 degrees from e1
-   (orthogonalised), e3 = e1 x e2, ties to the lower atom ID; it depends
-   neither on the orientation of the body nor on its deformation
+   the paper's stabilisation raises the zig-zag frequency to 4 eta c /
+   spacing (1-D, exact): its modulus is (4 eta)^2 that of the P-wave
 ------------------------------------------------------------------------- */
 
-Vec3 PairCSPHULSPH::stabilisation_vector(int j, double support, int n, const int *partners)
+double PairCSPHULSPH::stiffest_modulus(int type) const
 {
-  const double length = 0.5 * hscale * support;
-  if (!local_frame) return active.project(Vec3::Constant(length));
-  double **x0 = atom->x0;
-  std::vector<Vec3> &initial = frame_scratch;
-  initial.resize(n);
-  for (int k = 0; k < n; k++) {
-    double delta[3];
-    for (int d = 0; d < 3; d++) delta[d] = x0[partners[k]][d] - x0[j][d];
-    domain->minimum_image(FLERR, delta);
-    initial[k] = active.project(Vec3(delta[0], delta[1], delta[2]));
-  }
-  const auto nearest = [&](const auto &accept) {
-    int best = -1;
-    for (int k = 0; k < n; k++)
-      if (accept(initial[k]) &&
-          (best < 0 || initial[k].norm() < initial[best].norm() * (1.0 - 1.0e-9)))
-        best = k;
-    return best;
-  };
-  const Vec3 e1 = initial[nearest([](const Vec3 &) {
-                    return true;
-                  })].normalized();
-  Vec3 h = e1;
-  if (active.count() > 1) {
-    const int second = nearest([&](const Vec3 &d) {
-      return std::abs(d.normalized().dot(e1)) < 0.5;
-    });
-    if (second < 0)
-      error->one(FLERR,
-                 "{}: hframe local: atom {} has no partners in two directions at least 60 "
-                 "degrees apart",
-                 command(), atom->tag[j]);
-    const Vec3 e2 = (initial[second] - initial[second].dot(e1) * e1).normalized();
-    h += e2;
-    if (active.count() > 2) h += e1.cross(e2);
-  }
-  // the rotation of F_r = U S V^T is U V^T
-  const Mat3 history = Eigen::Map<const RowMajor3>(fix_partners->history[j]);
-  const Eigen::JacobiSVD<Mat3> svd(history, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  return length * (svd.matrixU() * svd.matrixV().transpose() * h);
+  const double eta = incremental ? eta_form->eta : 0.0;
+  const double factor = std::max(1.0, 4.0 * eta);
+  return std::max(PairCSPH::stiffest_modulus(type),
+                  factor * factor * material(type).wave_modulus());
 }
 
 /* ----------------------------------------------------------------------
    with scale_support, the support follows the particle's volume change, so
    that a compressed or stretched region keeps its ratio of support to
-   spacing, on which the stabilisation strongly depends
+   spacing, on which the paper's stabilisation strongly depends
 ------------------------------------------------------------------------- */
 
 double PairCSPHULSPH::particle_support(int j) const
 {
   const double support = PairCSPH::particle_support(j);
   if (!scale_support) return support;
-  const double J = Eigen::Map<const RowMajor3>(fix_partners->history[j]).determinant();
-  return support * std::pow(J, 1.0 / active.count());
+  const double J =
+      ConstMapRow(partners->values(j) + partners->layout().history_values()).determinant();
+  return support * std::pow(J, 1.0 / active->count());
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPH::eta_weights(int j, const CSPHBuiltRow &built, double *row)
+{
+  const CSPHLayout &rows = partners->layout();
+  eta_form->weights(j, built, row, rows.per_partner(), rows.eta_weights(),
+                    partners->values(j) + rows.history_values(), command());
 }
 
 /* ----------------------------------------------------------------------
-   partners at updates come from a full neighbor list of the current
-   configuration, whose cutoff covers the support radius of every type; a
-   support scaled with J may outgrow it, so that case bins the atoms instead.
-   Without updates no list is built. Updates rarer than a typical
-   reneighboring (every 10 steps or so) build the list only when they need it.
+   updates rarer than a typical reneighboring (every 10 steps or so) build
+   their list of candidates only when they need it; a support scaled with J
+   may outgrow any list, so that case bins the atoms instead
 ------------------------------------------------------------------------- */
-
-bool PairCSPHULSPH::updates_from_neighbor_list() const
-{
-  return (update_every > 0 || adaptive > 0.0) && !scale_support;
-}
 
 bool PairCSPHULSPH::occasional_list() const
 {
@@ -215,15 +215,18 @@ bool PairCSPHULSPH::occasional_list() const
 
 void PairCSPHULSPH::init_style()
 {
+  check_settings();
+  if (eta_form->eta > 0.0 && !given("hourglass")) hourglass = 0.0;
   PairCSPH::init_style();
-  if (!updates_from_neighbor_list()) return;
+  eta_unit = partners->layout().eta ? eta_form : nullptr;
+  if ((update_every == 0 && adaptive == 0.0) || scale_support) return;
   if (!occasional_list()) {
     neighbor->add_request(this, NeighConst::REQ_FULL);
     return;
   }
-  // built on the spot from current positions: no skin needed
+  // built on the spot from current positions, as far as a regular list would reach
   auto request = neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  request->set_cutoff(largest_support());
+  request->set_cutoff(largest_support() + (incremental ? 0.0 : neighbor->skin));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -231,16 +234,18 @@ void PairCSPHULSPH::init_style()
 void PairCSPHULSPH::setup()
 {
   PairCSPH::setup();
-  updates_this_run = 0;
+  updates_this_run = rebuilt_this_run = 0;
 }
 
 /* ----------------------------------------------------------------------
-   the first reference is the configuration x0: F_r = I
+   the first reference is the configuration x0: F_r = I, metric I
 ------------------------------------------------------------------------- */
 
 void PairCSPHULSPH::reset_reference()
 {
-  for (int i = 0; i < atom->nlocal; i++) fix_partners->reset_history(i);
+  const CSPHLayout &rows = partners->layout();
+  const int at = rows.history ? rows.history_values() : rows.metric_values();
+  for (int i = 0; i < atom->nlocal; i++) MapRow(partners->values(i) + at).setIdentity();
   last_update = update->ntimestep;
   largest_increment = 0.0;
 }
@@ -253,54 +258,33 @@ bool PairCSPHULSPH::update_due() const
   return adaptive > 0.0 && largest_increment > adaptive;
 }
 
-/* ----------------------------------------------------------------------
-   F_r <- f F_r with the old operator, then partners and weights rebuilt in
-   the current configuration with the current volumes: f = I afterwards
-------------------------------------------------------------------------- */
-
-void PairCSPHULSPH::update_reference()
-{
-  const bool stabilised = eta > 0.0;
-  if (stabilised) standard_gradients();
-  for (int j = 0; j < atom->nlocal; j++) {
-    Eigen::Map<RowMajor3> history(fix_partners->history[j]);
-    const Mat3 F = incremental_gradient(j, stabilised, eta) * history;
-    const double J = F.determinant();
-    if (!(J > 0.0))
-      error->one(FLERR,
-                 "{}: atom {} is inverted or undefined (J = {}) at the reference update "
-                 "of step {}",
-                 command(), atom->tag[j], J, update->ntimestep);
-    history = F;
-    volume_at_update[j] = J * atom->vfrac[j];
-  }
-  comm_stage = COMM_VOLUME;
-  comm->forward_comm(this, 1);
-  if (updates_from_neighbor_list() && occasional_list()) neighbor->build_one(list);
-  build_partners(atom->x, volume_at_update, updates_from_neighbor_list() ? list : nullptr);
-  refresh_partner_indices();
-  last_update = update->ntimestep;
-  largest_increment = 0.0;
-  updates_this_run++;
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairCSPHULSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (neighbor->ago == 0) refresh_partner_indices();
+  if (neighbor->ago == 0) partners->refresh_indices(command());
   grow_state();
   if (update_due()) update_reference();
-  if (eta > 0.0) {
-    standard_gradients();
-    force_pass<true, true>(eflag, eta);
+  track_increment = adaptive > 0.0;
+  const CSPHLayout &rows = partners->layout();
+  if (rows.eta) {
+    comm_stage = COMM_ETA;
+    eta_form->standard_gradients(this, *partners);
+    force_pass<true, true, false>(eflag);
     comm->reverse_comm(this, 9);
-    stabilisation_forces(eta);
+    stabilisation_force_pass(eta_form->eta);
+  } else if (rows.history) {
+    if (rows.hourglass)
+      force_pass<true, false, true>(eflag);
+    else
+      force_pass<true, false, false>(eflag);
+  } else if (rows.hourglass) {
+    force_pass<false, false, true>(eflag);
   } else {
-    force_pass<true, false>(eflag, 0.0);
+    force_pass<false, false, false>(eflag);
   }
-  if (adaptive > 0.0)
+  if (track_increment)
     MPI_Allreduce(&max_increment, &largest_increment, 1, MPI_DOUBLE, MPI_MAX, world);
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -310,37 +294,38 @@ void PairCSPHULSPH::compute(int eflag, int vflag)
 void PairCSPHULSPH::finish()
 {
   if (comm->me == 0)
-    utils::logmesg(lmp, "{}: {} reference updates in this run (update {}, adaptive {})\n",
-                   command(), updates_this_run, update_every, adaptive);
+    utils::logmesg(lmp, "{}: {} reference updates in this run (update {}, {}), {} rows rebuilt\n",
+                   command(), updates_this_run, update_every,
+                   incremental ? fmt::format("adaptive {}", adaptive)
+                               : fmt::format("distortion {}", distortion),
+                   rebuilt_this_run);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairCSPHULSPH::write_restart_settings(FILE *fp)
+void PairCSPHULSPH::update_reference()
 {
-  PairCSPH::write_restart_settings(fp);
-  const double values[6] = {double(update_every), adaptive, eta, hscale, double(local_frame),
-                            double(scale_support)};
-  fwrite(values, sizeof(double), 6, fp);
-  fwrite(&last_update, sizeof(bigint), 1, fp);
+  grow_update_state();
+  if (incremental)
+    update_incremental();
+  else
+    update_direct();
+  partners->refresh_indices(command());
+  last_update = update->ntimestep;
+  largest_increment = 0.0;
+  updates_this_run++;
+  updates_total += 1.0;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   counts since the style was created: "reference_updates" and
+   "rebuilt_rows" (rows of weights rebuilt on all processes)
+------------------------------------------------------------------------- */
 
-void PairCSPHULSPH::read_restart_settings(FILE *fp)
+void *PairCSPHULSPH::extract(const char *name, int &dim)
 {
-  PairCSPH::read_restart_settings(fp);
-  double values[6] = {0.0, 0.0, 0.0, 1.0, 0.0, 0.0};
-  if (comm->me == 0) {
-    utils::sfread(FLERR, values, sizeof(double), 6, fp, nullptr, error);
-    utils::sfread(FLERR, &last_update, sizeof(bigint), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&last_update, 1, MPI_LMP_BIGINT, 0, world);
-  update_every = static_cast<int>(values[0]);
-  adaptive = values[1];
-  eta = values[2];
-  hscale = values[3];
-  local_frame = values[4] != 0.0;
-  scale_support = values[5] != 0.0;
+  dim = 0;
+  if (strcmp(name, "reference_updates") == 0) return (void *) &updates_total;
+  if (strcmp(name, "rebuilt_rows") == 0) return (void *) &rebuilt_total;
+  return nullptr;
 }

@@ -24,48 +24,65 @@ PairStyle(csph/ulsph,PairCSPHULSPH);
 
 namespace LAMMPS_NS {
 
-// Updated Lagrangian CSPH: the reference configuration is moved to the current one every N
-// steps (or when the incremental deformation grows past a threshold), with F = f F_r. With
-// eta > 0 the incremental gradient is stabilised with the corrected Hessian (Vidal, Bonet &
-// Huerta 2007), which removes the zero-energy modes the standard form (eta = 0) excites.
+// Updated Lagrangian CSPH: every N steps the partners and weights are rebuilt in the current
+// configuration. Default (gradient direct): only for particles whose stencil has stretched
+// past a threshold since their last update, with F still fitted to the initial offsets, so
+// that F stays the gradient of the motion and the hourglass energy persists. gradient
+// incremental: the paper's F = f F_r with the incremental gradient f of the updated reference,
+// optionally eta-stabilised with the corrected Hessian (Vidal, Bonet & Huerta 2007).
 class PairCSPHULSPH : public PairCSPH {
  public:
   PairCSPHULSPH(class LAMMPS *);
-  void settings(int, char **) override;
+  ~PairCSPHULSPH() override;
   void init_style() override;
   void compute(int, int) override;
   void setup() override;
   void finish() override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
+  double particle_support(int) const override;
+  void eta_weights(int, const class CSPHBuiltRow &, double *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+  void *extract(const char *, int &) override;
 
  protected:
   bool parse_setting(const std::string &, const std::string &, int) override;
   std::string setting_keywords() const override;
-  int weights_per_partner() const override { return eta > 0.0 ? 7 : 3; }
-  bool has_history() const override { return true; }
-  void extra_weights(int, double, int, const int *, const CSPH::Vec3 *, const double *,
-                     const CSPH::Vec3 *, double *) override;
+  void reset_settings() override;
+  struct CSPHLayout layout() const override;
+  double stiffest_modulus(int) const override;
   void reset_reference() override;
-  double particle_support(int) const override;
 
  private:
   int update_every;      // steps between reference updates, 0: none
-  double adaptive;       // update when max |f - I| exceeds this, 0: off
-  double eta;            // stabilisation parameter, 0: standard updated Lagrangian
-  double hscale;         // stabilisation vector h = hscale * support/2 per active direction
-  bool local_frame;      // h in each particle's reference partner frame, turned with F_r
-  bool scale_support;    // support radius scaled with J(F_r)^(1/d) at updates
+  double adaptive;       // incremental: update when max |f - I| exceeds this, 0: off
+  double distortion;     // direct: rebuild a particle's row past this strain, 0: always
+  bool incremental;      // F = f F_r with the incremental gradient (the paper's form)
+  bool scale_support;    // incremental: support scaled with J(F_r)^(1/d) at updates
+  class CSPHEtaStabilisation *eta_form;
   bigint last_update;    // step of the last reference update
-  bigint updates_this_run;
-  double largest_increment;    // max |f - I| over all processes at the last step
-  std::vector<CSPH::Vec3> hessian_scratch, frame_scratch;    // per atom at updates
+  bigint updates_this_run, rebuilt_this_run;
+  double updates_total, rebuilt_total;    // since the style was created, for extract()
+  double largest_increment;               // max |f - I| over all processes at the last step
+  double *volume_at_update;               // incremental: V_r per atom (and ghost)
+  double **metric;                        // direct: metric of the rebuilt particles (owned)
+  char *rebuild;                          // direct: which owned atoms are rebuilt at this update
+  int nmax_update;
+  enum CommStage { COMM_VOLUME, COMM_DEFGRAD, COMM_ETA } comm_stage;
 
-  bool updates_from_neighbor_list() const;
+  void check_settings() const;
   bool occasional_list() const;
   bool update_due() const;
-  CSPH::Vec3 stabilisation_vector(int, double, int, const int *);
   void update_reference();
+  void update_incremental();
+  void update_direct();
+  int mark_distorted();
+  void smoothed_metrics();
+  void grow_update_state();
 };
 
 }    // namespace LAMMPS_NS

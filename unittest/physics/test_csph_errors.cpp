@@ -1,5 +1,5 @@
-// Bad input to the CSPH styles stops with a message that names the command, the bad value and
-// what is allowed; run-time failures name the atom.
+// Bad input to the CSPH styles stops with a message that names the command, the
+// bad value and what is allowed; run-time failures name the atom.
 
 #include "csph_test_fixture.h"
 
@@ -33,14 +33,56 @@ TEST_F(CSPHErrors, PairStyleArguments)
     expect_error("pair_style csph/tlsph active xx", "invalid active directions xx");
     expect_error("pair_style csph/tlsph bogus 1", "unknown keyword bogus");
     expect_error("pair_style csph/tlsph kernel", "missing value after kernel");
-    expect_error("pair_style csph/tlsph eta 0.3", "unknown keyword eta; expected kernel or active");
+    expect_error("pair_style csph/tlsph eta 0.3",
+                 "unknown keyword eta; expected kernel, active or hourglass");
+    expect_error("pair_style csph/tlsph hourglass -1", "hourglass must be >= 0 and finite");
     expect_error("pair_style csph/ulsph eta -0.3", "eta must be >= 0 and finite, got -0.3");
+    expect_error("pair_style csph/ulsph distortion -1", "distortion must be >= 0 and finite");
+    expect_error("pair_style csph/ulsph gradient total",
+                 "unknown gradient total; expected direct or incremental");
     expect_error("pair_style csph/ulsph update -1", "update interval must be >= 0");
     expect_error("pair_style csph/ulsph hscale 0", "hscale must be positive and finite");
     expect_error("pair_style csph/ulsph hframe body", "unknown hframe body; expected lab or local");
-    expect_error("pair_style csph/ulsph adaptive inf", "Expected floating point parameter instead of 'inf'");
+    expect_error("pair_style csph/ulsph adaptive inf",
+                 "Expected floating point parameter instead of 'inf'");
     expect_error("pair_style csph/ulsph bogus 1",
-                 "expected kernel, active, update, adaptive, eta, hscale, hframe or scale_support");
+                 "expected kernel, active, hourglass, update, gradient, "
+                 "distortion, adaptive, eta, "
+                 "hscale, hframe or scale_support");
+}
+
+// pair_style hybrid takes one csph sub-style (they would share the partner
+// store)
+TEST_F(CSPHErrors, OneCSPHSubStyleOfHybrid)
+{
+    commands({"units si", "atom_style csph", "region box block -2 6 -2 6 -2 6 units box",
+              "create_box 2 box", "lattice sc 1.0",
+              "region body block -0.5 3.5 -0.5 3.5 -0.5 3.5 units box",
+              "create_atoms 1 region body", "set group all volume 1.0", "set group all mass 1000.0",
+              "set atom 1*10 type 2", "pair_style hybrid csph/tlsph csph/ulsph",
+              "pair_coeff 1 1 csph/tlsph neohookean mu 1e5 kappa 1e6 support 2",
+              "pair_coeff 2 2 csph/ulsph neohookean mu 1e5 kappa 1e6 support 2",
+              "pair_coeff 1 2 none"});
+    expect_error("run 0", "pair_style hybrid supports one csph sub-style, found several");
+}
+
+// keywords of one form of csph/ulsph, and the two stabilisations, exclude each
+// other
+TEST_F(CSPHErrors, UpdatedLagrangianForms)
+{
+    body();
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"csph/ulsph eta 0.3", "eta belongs to gradient incremental"},
+        {"csph/ulsph adaptive 0.01", "adaptive belongs to gradient incremental"},
+        {"csph/ulsph scale_support yes", "scale_support belongs to gradient incremental"},
+        {"csph/ulsph gradient incremental distortion 0.1", "distortion belongs to gradient direct"},
+        {"csph/ulsph gradient incremental hframe local", "hframe sets the eta stabilisation"},
+        {"csph/ulsph gradient incremental eta 0.3 hourglass 0.25",
+         "eta and hourglass are alternative stabilisations"}};
+    for (const auto &[style, message] : cases) {
+        commands({"pair_style " + style, GOOD_COEFF});
+        expect_error("run 0", message);
+    }
 }
 
 TEST_F(CSPHErrors, PairCoeffArguments)
@@ -75,7 +117,9 @@ TEST_F(CSPHErrors, MaterialFiles)
                  "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber)");
     const std::string file = ::testing::TempDir() + "csph_bad.csph";
     FILE *fp               = fopen(file.c_str(), "w");
-    fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 kappa -3\n", fp);
+    fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 "
+          "kappa -3\n",
+          fp);
     fclose(fp);
     expect_error("pair_coeff * * file " + file + " good support 2",
                  "kappa must be positive and finite, got -3 in material file " + file + " line 4");
@@ -104,8 +148,9 @@ TEST_F(CSPHErrors, AtomStyleAndDataFile)
 {
     expect_error("atom_style csph extra", "Atom style csph takes no arguments, got extra");
     const std::string file = ::testing::TempDir() + "csph_bad_volume.data";
-    FILE *fp = fopen(file.c_str(), "w");
-    fputs("bad volume\n\n1 atoms\n1 atom types\n\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
+    FILE *fp               = fopen(file.c_str(), "w");
+    fputs("bad volume\n\n1 atoms\n1 atom types\n\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 "
+          "zlo zhi\n\n"
           "Atoms # csph\n\n1 1 0.0 1000.0 0.5 0.5 0.5 0.5 0.5 0.5\n",
           fp);
     fclose(fp);
@@ -126,7 +171,8 @@ TEST_F(CSPHErrors, DegenerateNeighbourhoods)
     commands({"pair_style csph/tlsph", "pair_coeff * * linear/volumetric kappa 1e6 support 0.5"});
     expect_error("run 0", "has no partners within its support radius 0.5");
     command("clear");
-    make_block(4, 4, 1, 0.0); // a single layer in a 3-D problem: partners are coplanar
+    make_block(4, 4, 1,
+               0.0); // a single layer in a 3-D problem: partners are coplanar
     commands({"pair_style csph/tlsph", GOOD_COEFF});
     expect_error("run 0", "gradient correction matrix of atom 1 is singular");
 }
@@ -151,22 +197,23 @@ TEST_F(CSPHErrors, IllConditionedAndLargeStepWarnings)
 {
     delete lmp;
     const std::string screen = ::testing::TempDir() + "csph_warnings.txt";
-    const char *args[] = {"csph_test", "-log", "none", "-screen", screen.c_str(), "-nocite"};
-    lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
+    const char *args[]       = {"csph_test", "-log", "none", "-screen", screen.c_str(), "-nocite"};
+    lmp                      = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), MPI_COMM_WORLD);
     make_block(4, 4, 2, 0.0);
-    for (int i = 0; i < nlocal(); i++) {    // two layers 0.001 apart: nearly coplanar partners
+    for (int i = 0; i < nlocal(); i++) { // two layers 0.001 apart: nearly coplanar partners
         lmp->atom->x[i][2] *= 1.0e-3;
         lmp->atom->x0[i][2] *= 1.0e-3;
     }
-    commands({"pair_style csph/tlsph", GOOD_COEFF, "fix move all csph/integrate",
-              "timestep 0.1", "run 0 post no"});
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "fix move all csph/integrate", "timestep 0.1",
+              "run 0 post no"});
     delete lmp;
-    lmp = nullptr;
+    lmp      = nullptr;
     FILE *fp = fopen(screen.c_str(), "r");
     ASSERT_NE(fp, nullptr);
     std::string text;
     char line[1024];
-    while (fgets(line, sizeof(line), fp)) text += line;
+    while (fgets(line, sizeof(line), fp))
+        text += line;
     fclose(fp);
     EXPECT_NE(text.find("32 particles have an ill-conditioned gradient correction"),
               std::string::npos)
@@ -184,7 +231,8 @@ TEST_F(CSPHErrors, SmallPeriodicBoxAndLateAtoms)
     expect_error("run 0", "periodic box length 3 in x must exceed twice the largest support");
     command("clear");
     body();
-    commands({"pair_style csph/tlsph", GOOD_COEFF, "run 0 post no", "create_atoms 1 single 1.5 1.5 8.0 units box"});
+    commands({"pair_style csph/tlsph", GOOD_COEFF, "run 0 post no",
+              "create_atoms 1 single 1.5 1.5 8.0 units box"});
     expect_error("run 0", "has no reference partners: atoms created after the first run");
 }
 

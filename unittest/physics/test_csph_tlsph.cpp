@@ -1,12 +1,12 @@
-// Physics of pair style csph/tlsph through LAMMPS: exact deformation gradients for affine
-// motion, equilibrium under uniform stress, momentum conservation, forces as the energy
-// gradient, objectivity, partners that survive restart, data files and MPI-free state.
+// Physics of pair style csph/tlsph through LAMMPS: exact deformation gradients
+// for affine motion, equilibrium under uniform stress, momentum conservation,
+// forces as the energy gradient, objectivity, partners that survive restart,
+// data files and MPI-free state.
 
 #include "csph_test_fixture.h"
 
 #include "fix.h"
 #include "update.h"
-
 
 using namespace CSPHTest;
 
@@ -25,7 +25,8 @@ class AffineMotion : public LammpsFixture, public ::testing::WithParamInterface<
 
 } // namespace
 
-// x = A X + c maps every particle, interior, face, edge and corner, to F = A exactly
+// x = A X + c maps every particle, interior, face, edge and corner, to F = A
+// exactly
 TEST_P(AffineMotion, GivesExactDeformationGradient)
 {
     const AffineCase &param = GetParam();
@@ -84,8 +85,8 @@ protected:
     }
 };
 
-// a uniform stress is in equilibrium: particles whose partners all have complete
-// neighbourhoods feel no force, the surface carries the traction
+// a uniform stress is in equilibrium: particles whose partners all have
+// complete neighbourhoods feel no force, the surface carries the traction
 TEST_F(TLSPH, UniformStressLeavesInteriorUnloaded)
 {
     const int n = 8;
@@ -111,7 +112,8 @@ TEST_F(TLSPH, UniformStressLeavesInteriorUnloaded)
     EXPECT_LT(interior, 1.0e-10 * max_force());
 }
 
-// pair forces are antisymmetric and P F^T is symmetric: no net force, no net torque
+// pair forces are antisymmetric and P F^T is symmetric: no net force, no net
+// torque
 TEST_F(TLSPH, ConservesLinearAndAngularMomentum)
 {
     perturbed_body(6);
@@ -129,7 +131,8 @@ TEST_F(TLSPH, ConservesLinearAndAngularMomentum)
     EXPECT_LT(torque.norm(), 1.0e-13 * scale);
 }
 
-// internal forces are minus the gradient of the discrete strain energy sum_j V0_j psi(F_j)
+// internal forces are minus the gradient of the discrete strain energy sum_j
+// V0_j psi(F_j)
 TEST_F(TLSPH, ForcesAreMinusEnergyGradient)
 {
     for (const char *coeff :
@@ -162,7 +165,8 @@ TEST_F(TLSPH, ForcesAreMinusEnergyGradient)
     }
 }
 
-// a rigid rotation and translation of the reference gives no strain, no stress, no force
+// a rigid rotation and translation of the reference gives no strain, no stress,
+// no force
 TEST_F(TLSPH, RigidRotationIsStressFree)
 {
     perturbed_body(6);
@@ -183,8 +187,8 @@ TEST_F(TLSPH, RigidRotationIsStressFree)
     EXPECT_LT(max_force(), 1.0e-9 * 1.0e5);
 }
 
-// partners are fixed in the reference configuration: a stretch far beyond the support does
-// not change them, and a restart or a data file carries them on
+// partners are fixed in the reference configuration: a stretch far beyond the
+// support does not change them, and a restart or a data file carries them on
 TEST_F(TLSPH, ReferenceSurvivesLargeStretchRestartAndDataFile)
 {
     perturbed_body(5, 0.1);
@@ -245,28 +249,34 @@ TEST_F(TLSPH, DataFileKeepsReferenceState)
     }
 }
 
-// the zero-energy-mode indicator vanishes for affine motion and not for a zig-zag field
+// the zero-energy-mode indicator vanishes for affine motion and not for a
+// zig-zag field
 TEST_F(TLSPH, NonaffineIndicator)
 {
     perturbed_body(5, 0.2);
     const Mat3 A = random_deformation(0.2);
-    set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X;
+    });
     double **state = peratom("nonaffine");
     double largest = 0.0;
-    for (int i = 0; i < nlocal(); i++) largest = std::max(largest, state[i][0]);
+    for (int i = 0; i < nlocal(); i++)
+        largest = std::max(largest, state[i][0]);
     EXPECT_LT(largest, 1.0e-12);
     set_positions([&](const Vec3 &X) -> Vec3 {
         const long sign = (std::lround(X[0]) + std::lround(X[1]) + std::lround(X[2])) % 2;
         return A * X + Vec3(0.01 * (sign ? 1.0 : -1.0), 0.0, 0.0);
     });
-    state = peratom("nonaffine");
+    state           = peratom("nonaffine");
     double smallest = 1.0;
-    for (int i = 0; i < nlocal(); i++) smallest = std::min(smallest, state[i][0]);
+    for (int i = 0; i < nlocal(); i++)
+        smallest = std::min(smallest, state[i][0]);
     EXPECT_GT(smallest, 1.0e-3);
 }
 
-// a Dirichlet particle held by fix setforce + zero velocity moves exactly like one left out
-// of the integrated group; held (inactive) directions of a 1-D body stay at rest
+// a Dirichlet particle held by fix setforce + zero velocity moves exactly like
+// one left out of the integrated group; held (inactive) directions of a 1-D
+// body stay at rest
 TEST_F(TLSPH, DirichletParticlesAndHeldDirections)
 {
     std::vector<Vec3> final_positions[2];
@@ -319,17 +329,109 @@ TEST_F(TLSPH, StableTimeStepFromWaveSpeed)
     EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
 }
 
-// new pair settings or coefficients after the first run rebuild partners and weights
+// new pair settings or coefficients after the first run rebuild partners and
+// weights
 TEST_F(TLSPH, ChangedSettingsRebuildPartners)
 {
-    perturbed_body(5, 0.0);
-    double **state = peratom("partners");
+    perturbed_body(5, 0.1);
+    random_state(0.05);
+    run0();
+    const std::vector<Vec3> cubic = [&] {
+        std::vector<Vec3> all;
+        for (int i = 0; i < nlocal(); i++)
+            all.push_back(force(i));
+        return all;
+    }();
+    const auto largest_change = [&] {
+        run0();
+        double change = 0.0;
+        for (int i = 0; i < nlocal(); i++)
+            change = std::max(change, (force(i) - cubic[i]).norm());
+        return change / max_force();
+    };
+    command("pair_style csph/tlsph kernel wendland"); // settings alone
+    EXPECT_GT(largest_change(), 1.0e-3);
+    command("pair_style csph/tlsph");
+    EXPECT_LT(largest_change(), 1.0e-12);
+    double **state      = peratom("partners");
     const double before = state[0][0];
-    command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.5");
+    command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.5"); // coefficients
     state = peratom("partners");
     EXPECT_GT(state[0][0], before);
-    command("pair_style csph/tlsph kernel wendland");
-    command("pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0");
-    state = peratom("partners");
-    EXPECT_EQ(state[0][0], before);
+}
+
+// the hourglass energy vanishes for every affine motion and only adds to
+// non-affine states
+TEST_F(TLSPH, HourglassEnergyVanishesForAffineMotion)
+{
+    double energies[2][2]; // [hourglass 0, 2][affine, perturbed]
+    for (int strong = 0; strong < 2; strong++) {
+        command("clear");
+        rng.seed(7);
+        make_block(5, 5, 5, 0.2);
+        commands(
+            {strong ? "pair_style csph/tlsph hourglass 2" : "pair_style csph/tlsph hourglass 0",
+             NEOHOOKEAN});
+        run0();
+        const Mat3 A = random_deformation(0.2);
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X + Vec3(0.1, 0.2, 0.3);
+        });
+        run0();
+        energies[strong][0] = energy();
+        random_state(0.05);
+        run0();
+        energies[strong][1] = energy();
+    }
+    EXPECT_NEAR(energies[1][0], energies[0][0], 1.0e-12 * energies[0][0]);
+    EXPECT_GT(energies[1][1], energies[0][1] * (1.0 + 1.0e-3));
+}
+
+// the weakest zero-energy mode of a square or cubic lattice, u = e (-1)^X along
+// any direction, has no stiffness without hourglass control and f = -4 alpha G
+// V u / spacing^2 with it, in 2-D and 3-D alike (the normalisation by tr M /
+// dimensions)
+TEST_F(TLSPH, HourglassModeStiffnessIsDimensionIndependent)
+{
+    const double mu = 1.0e5, amplitude = 1.0e-4;
+    for (const int dimension : {2, 3})
+        for (const double alpha : {0.0, 0.25, 0.8}) {
+            command("clear");
+            make_block(8, 8, dimension == 3 ? 8 : 1, 0.0, dimension);
+            commands({fmt::format("pair_style csph/tlsph hourglass {}", alpha), NEOHOOKEAN});
+            run0();
+            const Vec3 direction = Vec3(0.6, 0.8, 0.0);
+            set_positions([&](const Vec3 &X) -> Vec3 {
+                return X + ((std::lround(X[0]) % 2) ? -amplitude : amplitude) * direction;
+            });
+            run0();
+            const double predicted = 4.0 * alpha * mu * amplitude;
+            int checked            = 0;
+            for (int i = 0; i < nlocal(); i++) {
+                const Vec3 X        = reference(i);
+                const bool interior = X[0] > 1.5 && X[0] < 5.5 && X[1] > 1.5 && X[1] < 5.5 &&
+                                      (dimension == 2 || (X[2] > 1.5 && X[2] < 5.5));
+                if (!interior) continue;
+                const double sign = (std::lround(X[0]) % 2) ? -1.0 : 1.0;
+                EXPECT_LT((force(i) + sign * predicted * direction).norm(), 1.0e-9 * mu * amplitude)
+                    << dimension << "-D, alpha " << alpha << ", X = " << X.transpose();
+                checked++;
+            }
+            EXPECT_EQ(checked, dimension == 3 ? 64 : 16);
+        }
+}
+
+// fix csph/dt includes the hourglass stiffness: the modulus max(K + 4G/3, 6
+// alpha G) in 3-D
+TEST_F(TLSPH, StableTimeStepIncludesHourglassStiffness)
+{
+    for (const double alpha : {0.25, 4.0}) {
+        command("clear");
+        make_block(4, 4, 4, 0.0);
+        commands({fmt::format("pair_style csph/tlsph hourglass {}", alpha), NEOHOOKEAN,
+                  "fix dt all csph/dt 0.3", "run 0 post no"});
+        const double modulus = std::max(1.0e6 + 4.0 / 3.0 * 1.0e5, 6.0 * alpha * 1.0e5);
+        const double speed   = std::sqrt(modulus / 1000.0);
+        EXPECT_NEAR(lmp->update->dt, 0.3 / speed, 1.0e-12 / speed) << "alpha " << alpha;
+    }
 }

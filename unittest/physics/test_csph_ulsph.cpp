@@ -1,10 +1,14 @@
-// Physics of pair style csph/ulsph through LAMMPS: without updates it is the total Lagrangian
-// form; deformation gradients stay exact for affine motion across reference updates (standard
-// and stabilised); forces are minus the energy gradient between updates; the zig-zag mode has
-// no stiffness without stabilisation and the predicted stiffness with it.
+// Physics of pair style csph/ulsph through LAMMPS. Default (gradient direct):
+// without updates it is the total Lagrangian form; rebuilt rows keep F exact
+// for affine motion and find their partners in the current configuration, only
+// where the stencil is distorted; forces are minus the energy gradient between
+// updates; rotating bodies stay stress free. The paper's incremental form: the
+// same properties, and the zig-zag stiffness of its eta stabilisation. Every
+// test that relies on an update asserts that one took place.
 
 #include "csph_test_fixture.h"
 
+#include "update.h"
 
 using namespace CSPHTest;
 
@@ -13,11 +17,12 @@ namespace {
 const char *const NEOHOOKEAN = "pair_coeff * * neohookean mu 1.0e5 kappa 1.0e6 support 2.0";
 
 class ULSPH : public LammpsFixture {
- protected:
+protected:
     std::vector<Vec3> forces() const
     {
         std::vector<Vec3> all(nlocal());
-        for (int i = 0; i < nlocal(); i++) all[i] = force(i);
+        for (int i = 0; i < nlocal(); i++)
+            all[i] = force(i);
         return all;
     }
     double largest_deviation(const Mat3 &expected)
@@ -30,113 +35,161 @@ class ULSPH : public LammpsFixture {
                     worst = std::max(worst, std::abs(state[i][3 * a + b] - expected(a, b)));
         return worst;
     }
+    // counters of pair csph/ulsph since it was created
+    double counter(const char *name)
+    {
+        int dim       = -1;
+        auto *counted = static_cast<double *>(lmp->force->pair->extract(name, dim));
+        EXPECT_NE(counted, nullptr) << name;
+        return counted ? *counted : -1.0;
+    }
+    // one step without time integration: a reference update is due at step 1 with
+    // update 1
+    void step() { command("run 1 post no"); }
+    int partners_of(int id)
+    {
+        const int i = lmp->atom->map(id);
+        EXPECT_GE(i, 0);
+        return int(peratom("F J partners")[i][10]);
+    }
 };
 
 } // namespace
 
-// with no reference updates the updated Lagrangian form is the total Lagrangian one
+// with no reference updates the updated Lagrangian forms are the total
+// Lagrangian one
 TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
 {
-    std::vector<Vec3> reference_forces;
-    for (const char *style : {"csph/tlsph", "csph/ulsph update 0"}) {
-        command("clear");
-        rng.seed(99);
-        make_block(5, 5, 5, 0.2);
-        commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
-        const Mat3 A = random_deformation(0.1);
-        set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-        for (int i = 0; i < nlocal(); i++)
-            for (int d = 0; d < 3; d++) lmp->atom->x[i][d] += uniform(-0.03, 0.03);
-        run0();
-        if (reference_forces.empty()) {
-            reference_forces = forces();
-            continue;
+    for (const char *hourglass : {"", "hourglass 0"}) {
+        std::vector<Vec3> reference_forces;
+        for (const std::string style :
+             {"csph/tlsph", "csph/ulsph update 0", "csph/ulsph update 0 gradient incremental"}) {
+            command("clear");
+            rng.seed(99);
+            make_block(5, 5, 5, 0.2);
+            commands({"pair_style " + style + " " + hourglass, NEOHOOKEAN, "run 0 post no"});
+            const Mat3 A = random_deformation(0.1);
+            set_positions([&](const Vec3 &X) -> Vec3 {
+                return A * X;
+            });
+            for (int i = 0; i < nlocal(); i++)
+                for (int d = 0; d < 3; d++)
+                    lmp->atom->x[i][d] += uniform(-0.03, 0.03);
+            run0();
+            if (reference_forces.empty()) {
+                reference_forces = forces();
+                continue;
+            }
+            double worst = 0.0, scale = 0.0;
+            for (int i = 0; i < nlocal(); i++) {
+                worst = std::max(worst, (force(i) - reference_forces[i]).norm());
+                scale = std::max(scale, reference_forces[i].norm());
+            }
+            EXPECT_LT(worst, 1.0e-12 * scale) << style << " " << hourglass;
         }
-        double worst = 0.0, scale = 0.0;
-        for (int i = 0; i < nlocal(); i++) {
-            worst = std::max(worst, (force(i) - reference_forces[i]).norm());
-            scale = std::max(scale, reference_forces[i].norm());
-        }
-        EXPECT_LT(worst, 1.0e-12 * scale);
     }
 }
 
-// F = f F_r stays exact for affine motion through several reference updates, at every particle
+// F stays exact for affine motion through several reference updates, at every
+// particle
 TEST_F(ULSPH, AffineMotionStaysExactAcrossUpdates)
 {
-    for (const char *style : {"csph/ulsph adaptive 1e-9", "csph/ulsph adaptive 1e-9 eta 0.3"}) {
+    for (const char *style :
+         {"csph/ulsph update 1 distortion 0", "csph/ulsph update 1 gradient incremental",
+          "csph/ulsph update 1 gradient incremental eta 0.3"}) {
         command("clear");
         make_block(6, 6, 6, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
-        Mat3 total = Mat3::Identity();
+        const double before = counter("rebuilt_rows");
+        Mat3 total          = Mat3::Identity();
         for (int stage = 0; stage < 3; stage++) {
-            const Mat3 step = random_deformation(0.08);
-            total           = step * total;
-            set_positions([&](const Vec3 &X) -> Vec3 { return total * X; });
-            // the first evaluation sees f = step and flags an update, the second performs it
-            EXPECT_LT(largest_deviation(total), 1.0e-11) << style << ", stage " << stage;
+            total = random_deformation(0.08) * total;
+            set_positions([&](const Vec3 &X) -> Vec3 {
+                return total * X;
+            });
+            step(); // the update at this step rebuilds every row in x = total X
             EXPECT_LT(largest_deviation(total), 1.0e-11) << style << ", after update " << stage;
         }
+        EXPECT_EQ(counter("rebuilt_rows") - before, 3.0 * nlocal()) << style;
     }
 }
 
-// an update re-finds partners within the support in the current configuration
+// an update finds partners within the support in the current configuration (26
+// of the simple cubic lattice; 8 in its layer and 5 in each neighbouring one
+// after a stretch of 1.5)
 TEST_F(ULSPH, UpdateRebuildsPartnersInCurrentConfiguration)
 {
-    make_block(7, 7, 7, 0.0);
-    commands({"pair_style csph/ulsph adaptive 1e-9", NEOHOOKEAN, "run 0 post no"});
-    const int centre = lmp->atom->map(1 + 3 + 7 * 3 + 49 * 3);
-    ASSERT_GE(centre, 0);
-    EXPECT_EQ(peratom("F J partners")[centre][10], 26.0);
-    Mat3 A = Mat3::Identity();
-    A(0, 0) = 1.5;
-    set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-    EXPECT_EQ(peratom("F J partners")[centre][10], 26.0);    // update flagged, not yet done
-    double **state = peratom("F J partners");                  // run 0 with the update
-    EXPECT_EQ(state[centre][10], 18.0);    // 8 in its layer, 5 in each neighbouring layer
-    EXPECT_NEAR(state[centre][0], 1.5, 1.0e-12);
-    EXPECT_NEAR(state[centre][9], 1.5, 1.0e-12);
-}
-
-// scale_support shrinks the support of a compressed particle with J^(1/3) at an update
-TEST_F(ULSPH, ScaledSupportFollowsCompression)
-{
-    for (const auto &[style, expected] :
-         {std::make_pair("csph/ulsph adaptive 1e-9", 44.0),
-          std::make_pair("csph/ulsph adaptive 1e-9 scale_support yes", 36.0)}) {
+    for (const char *style :
+         {"csph/ulsph update 1 distortion 0.3", "csph/ulsph update 1 gradient incremental"}) {
         command("clear");
-        make_block(9, 7, 7, 0.0);
+        make_block(7, 7, 7, 0.0);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
-        const int centre = lmp->atom->map(1 + 3 + 7 * 3 + 49 * 4);
+        const int centre = 1 + 3 + 7 * 3 + 49 * 3;
+        EXPECT_EQ(partners_of(centre), 26) << style;
         Mat3 A  = Mat3::Identity();
-        A(0, 0) = 0.7;
-        set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-        peratom("F J partners");                                    // flags the update
-        EXPECT_EQ(peratom("F J partners")[centre][10], expected) << style;    // performs it
+        A(0, 0) = 1.5; // ln 1.5 = 0.41 > 0.3
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        step();
+        EXPECT_EQ(partners_of(centre), 18) << style;
+        EXPECT_LT(largest_deviation(A), 1.0e-12) << style;
     }
 }
 
-// between updates the forces are minus the gradient of sum_j V0_j psi(f_j F_r,j)
+// the direct form rebuilds only the rows whose stencil stretched past the
+// distortion threshold
+TEST_F(ULSPH, DirectFormRebuildsDistortedStencilsOnly)
+{
+    make_block(7, 7, 7, 0.0);
+    commands({"pair_style csph/ulsph update 1 distortion 0.2", NEOHOOKEAN, "run 0 post no"});
+    const int centre = 1 + 3 + 7 * 3 + 49 * 3;
+    Mat3 A           = Mat3::Identity();
+    A(0, 0)          = 1.15; // ln 1.15 = 0.14: below the threshold
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return A * X;
+    });
+    step();
+    EXPECT_EQ(counter("rebuilt_rows"), 0.0);
+    // stretch the half x > 3 to 1.5 (ln 1.5 = 0.41): the rows there are rebuilt
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return Vec3(X[0] <= 3.0 ? X[0] : 3.0 + 1.5 * (X[0] - 3.0), X[1], X[2]);
+    });
+    command("run 1 post no");
+    const double rebuilt = counter("rebuilt_rows");
+    EXPECT_GE(rebuilt, 3.0 * 49);
+    EXPECT_LE(rebuilt, 4.0 * 49);
+    EXPECT_EQ(partners_of(centre - 2), 26); // X = (1, 3, 3), not stretched
+    EXPECT_EQ(partners_of(centre + 2), 18); // X = (5, 3, 3), stretched in x
+}
+
+// between updates the forces are minus the gradient of the energy (strain and
+// hourglass)
 TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 {
-    for (const char *style : {"csph/ulsph adaptive 0.05 update 0",
-                              "csph/ulsph adaptive 0.05 update 0 eta 0.3"}) {
+    for (const char *style :
+         {"csph/ulsph update 1 distortion 0", "csph/ulsph update 1 gradient incremental",
+          "csph/ulsph update 1 gradient incremental eta 0.3"}) {
         command("clear");
         make_block(5, 5, 5, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
         const Mat3 A = random_deformation(0.15);
-        set_positions([&](const Vec3 &X) -> Vec3 { return A * X; });
-        run0();
-        run0();    // reference update into x = A X, F_r = A
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        step(); // reference update into x = A X
+        ASSERT_EQ(counter("reference_updates"), 1.0) << style;
+        ASSERT_EQ(counter("rebuilt_rows"), double(nlocal())) << style;
         for (int i = 0; i < nlocal(); i++)
-            for (int d = 0; d < 3; d++) lmp->atom->x[i][d] += uniform(-0.004, 0.004);
+            for (int d = 0; d < 3; d++)
+                lmp->atom->x[i][d] += uniform(-0.004, 0.004);
         run0();
         const std::vector<Vec3> exact = forces();
-        const double h = 1.0e-6;
+        const double h                = 1.0e-6;
         for (int trial = 0; trial < 12; trial++) {
-            const int i       = std::uniform_int_distribution<>(0, nlocal() - 1)(rng);
-            const int d       = trial % 3;
-            const double save = lmp->atom->x[i][d];
+            const int i        = std::uniform_int_distribution<>(0, nlocal() - 1)(rng);
+            const int d        = trial % 3;
+            const double save  = lmp->atom->x[i][d];
             lmp->atom->x[i][d] = save + h;
             run0();
             const double up    = energy();
@@ -144,21 +197,73 @@ TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
             run0();
             const double down  = energy();
             lmp->atom->x[i][d] = save;
-            EXPECT_NEAR(-(up - down) / (2.0 * h), exact[i][d], 1.0e-6 * (1.0 + std::abs(exact[i][d])))
+            EXPECT_NEAR(-(up - down) / (2.0 * h), exact[i][d],
+                        1.0e-6 * (1.0 + std::abs(exact[i][d])))
                 << style << ", atom " << i << " direction " << d;
         }
+        EXPECT_EQ(counter("reference_updates"), 1.0) << style; // run 0 updates nothing
     }
 }
 
-// the zig-zag mode u_i = e (-1)^i of a uniform 1-D row: no restoring force without
-// stabilisation, f_i = -16 eta^2 kappa A u_i / spacing with it (omega = 4 eta c / spacing)
+// a rigidly rotated body, its rows rebuilt at every update, stays free of
+// stress and force
+TEST_F(ULSPH, RotationThroughUpdatesStaysStressFree)
+{
+    make_block(5, 5, 5, 0.2);
+    commands({"pair_style csph/ulsph update 1 distortion 0", NEOHOOKEAN, "run 0 post no"});
+    for (int stage = 1; stage <= 4; stage++) {
+        const Mat3 R = rotation(0.4 * stage, 0.3 * stage);
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return R * X + Vec3(0.5, -0.2, 0.1);
+        });
+        step();
+        double largest = 0.0;
+        for (int i = 0; i < nlocal(); i++)
+            largest = std::max(largest, force(i).norm());
+        EXPECT_LT(largest, 1.0e-9 * 1.0e5) << "stage " << stage;
+        EXPECT_LT(std::abs(energy()), 1.0e-12 * 1.0e5 * nlocal()) << "stage " << stage;
+    }
+    EXPECT_EQ(counter("rebuilt_rows"), 4.0 * nlocal());
+}
+
+// scale_support shrinks the support of a compressed particle with J^(1/3) at an
+// update
+TEST_F(ULSPH, ScaledSupportFollowsCompression)
+{
+    for (const auto &[style, expected] :
+         {std::make_pair("csph/ulsph update 1 gradient incremental", 44),
+          std::make_pair("csph/ulsph update 1 gradient incremental scale_support yes", 36)}) {
+        command("clear");
+        make_block(9, 7, 7, 0.0);
+        commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
+        Mat3 A  = Mat3::Identity();
+        A(0, 0) = 0.7;
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        step();
+        EXPECT_EQ(partners_of(1 + 3 + 7 * 3 + 49 * 4), expected) << style;
+    }
+}
+
+// the zig-zag mode u_i = e (-1)^i of a uniform 1-D row: no restoring force
+// without stabilisation, f_i = -16 eta^2 kappa A u_i / spacing with the paper's
+// (omega = 4 eta c / spacing) and f_i = -4 alpha kappa A u_i / spacing with the
+// hourglass energy (omega = 2 sqrt(alpha) c / spacing), in both forms
 TEST_F(ULSPH, ZigZagModeStiffness)
 {
     const double kappa = 1.0e6, amplitude = 1.0e-4;
-    for (const double eta : {0.0, 0.3}) {
+    struct Case {
+        std::string style;
+        double stiffness;
+    };
+    for (const Case &c : {Case{"csph/ulsph update 0 gradient incremental hourglass 0", 0.0},
+                          Case{"csph/ulsph update 0 gradient incremental eta 0.3", 16 * 0.09},
+                          Case{"csph/ulsph update 0 hourglass 0.25", 4 * 0.25},
+                          Case{"csph/tlsph hourglass 0.7", 4 * 0.7}}) {
         command("clear");
         make_block(16, 1, 1, 0.0);
-        commands({fmt::format("pair_style csph/ulsph active x update 0 eta {}", eta),
+        commands({"pair_style " + c.style + " active x",
                   fmt::format("pair_coeff * * linear/volumetric kappa {} support 2.0", kappa),
                   "run 0 post no"});
         set_positions([&](const Vec3 &X) -> Vec3 {
@@ -166,17 +271,14 @@ TEST_F(ULSPH, ZigZagModeStiffness)
             return X + Vec3(amplitude * ((i % 2) ? -1.0 : 1.0), 0.0, 0.0);
         });
         run0();
-        const double predicted = 16.0 * eta * eta * kappa * amplitude;    // spacing 1, volume 1
+        const double predicted = c.stiffness * kappa * amplitude; // spacing 1, volume 1
         for (int i = 0; i < nlocal(); i++) {
             const double X = reference(i)[0];
-            if (X < 4.5 || X > 10.5) continue;    // away from the ends
+            if (X < 4.5 || X > 10.5) continue; // away from the ends
             const double u = position(i)[0] - X;
-            if (eta == 0.0) {
-                EXPECT_LT(std::abs(force(i)[0]), 1.0e-9 * kappa * amplitude) << "X = " << X;
-            } else {
-                EXPECT_NEAR(force(i)[0], -predicted * (u > 0 ? 1.0 : -1.0), 1.0e-6 * predicted)
-                    << "X = " << X;
-            }
+            EXPECT_NEAR(force(i)[0], -predicted * (u > 0 ? 1.0 : -1.0),
+                        1.0e-6 * (predicted + 1.0e-3 * kappa * amplitude))
+                << c.style << ", X = " << X;
         }
     }
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The 1-D bar of examples/bar1d against its analytic solution: the rms error of the free-end
 displacement must be small at 40 particles and fall with resolution, and the total energy
-must stay put.  Usage: check_bar1d.py <lmp> <examples/bar1d>"""
+must stay put; hourglass control must not cost accuracy, and the paper's comparison of the
+updated Lagrangian forms must come out.  Usage: check_bar1d.py <lmp> <examples/bar1d>"""
 import os
 import re
 import subprocess
@@ -25,15 +26,21 @@ def bar(n, pair, scratch):
     return float(match.group(2)), float(match.group(3))
 
 
-results = {}
+results, plain = {}, {}
 with tempfile.TemporaryDirectory() as scratch:
     for n in (40, 80, 160):
         results[n] = bar(n, "csph/tlsph active x", scratch)
-        print(f"TL N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}")
-    standard = bar(40, "csph/ulsph active x update 3", scratch)
-    stabilised = bar(40, "csph/ulsph active x update 3 eta 0.3", scratch)
-print(f"UL every 3 steps, N 40: rms error {standard[0]:.4f}, energy change {standard[1]:+.3e}")
-print(f"stabilised UL (eta 0.3), N 40: rms error {stabilised[0]:.4f}, "
+        plain[n] = bar(n, "csph/tlsph active x hourglass 0", scratch)
+        print(f"TL N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}; "
+              f"without hourglass control {plain[n][0]:.4f}, {plain[n][1]:+.3e}")
+    direct = bar(40, "csph/ulsph active x update 3", scratch)
+    standard = bar(40, "csph/ulsph active x update 3 gradient incremental hourglass 0", scratch)
+    stabilised = bar(40, "csph/ulsph active x update 3 gradient incremental eta 0.3", scratch)
+print(f"UL (direct) every 3 steps, N 40: rms error {direct[0]:.4f}, energy change "
+      f"{direct[1]:+.3e}")
+print(f"paper's standard UL every 3 steps, N 40: rms error {standard[0]:.4f}, energy change "
+      f"{standard[1]:+.3e}")
+print(f"paper's stabilised UL (eta 0.3), N 40: rms error {stabilised[0]:.4f}, "
       f"energy change {stabilised[1]:+.3e}")
 
 failures = []
@@ -44,15 +51,20 @@ for coarse, fine in ((40, 80), (80, 160)):
         failures.append(f"rms error does not fall from N={coarse} to N={fine}")
     if not abs(results[fine][1]) < abs(results[coarse][1]):
         failures.append(f"energy change does not fall from N={coarse} to N={fine}")
-for n, (_, drift) in results.items():
+for n, (error, drift) in results.items():
     if not abs(drift) < 3.0e-3:
         failures.append(f"energy change {drift} at N={n} exceeds 3e-3")
+    if not error < 1.1 * plain[n][0]:
+        failures.append(f"hourglass control raises the error at N={n}: {error} against "
+                        f"{plain[n][0]} without")
+if not abs(direct[0] - results[40][0]) < 1.0e-4:
+    failures.append(f"direct UL rms error {direct[0]} differs from TL {results[40][0]}")
 # the paper's result: zero-energy modes spoil the standard updated Lagrangian form, the
 # stabilised one matches the total Lagrangian one
 if not standard[0] > 1.0:
     failures.append(f"standard UL rms error {standard[0]} is not spoiled (> 1) as expected")
-if not abs(stabilised[0] - results[40][0]) < 0.01:
-    failures.append(f"stabilised UL rms error {stabilised[0]} differs from TL {results[40][0]}")
+if not abs(stabilised[0] - plain[40][0]) < 0.01:
+    failures.append(f"stabilised UL rms error {stabilised[0]} differs from TL {plain[40][0]}")
 if not abs(stabilised[1]) < 3.0e-3:
     failures.append(f"stabilised UL energy change {stabilised[1]} exceeds 3e-3")
 print("\n".join(failures) if failures else "bar1d: all checks passed")

@@ -12,7 +12,7 @@ pre_commands: |
   variable newton_pair index on
 post_commands: ""
 input_file: in.csph
-pair_style: csph/ulsph update 2
+pair_style: csph/ulsph update 2 gradient incremental hourglass 0
 pair_coeff: |
   * * neohookean mu 1.0e5 kappa 1.0e6 support 1.8
 extract: ""

@@ -1,0 +1,68 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH package for LAMMPS: corrected smoothed particle hydrodynamics for solids.
+   This file is LAMMPS-independent numerics; see src/CSPH/README.
+------------------------------------------------------------------------- */
+
+#ifndef CSPH_LINALG_H
+#define CSPH_LINALG_H
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CSPH {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+// per-atom 3x3 tensors are stored row-major in LAMMPS arrays of 9 doubles
+using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+// The directions in which a body deforms. 1-D and 2-D problems are run in LAMMPS's 3-D (or 2-D)
+// box with the remaining directions held rigid: offsets are projected onto the active
+// directions and the deformation gradient is the identity in the others.
+class ActiveDims {
+ public:
+  explicit ActiveDims(bool x = true, bool y = true, bool z = true) : flags{x, y, z} {}
+
+  bool operator[](int d) const { return flags[d]; }
+  int count() const { return int(flags[0]) + int(flags[1]) + int(flags[2]); }
+  Vec3 project(const Vec3 &v) const
+  {
+    return {flags[0] ? v[0] : 0.0, flags[1] ? v[1] : 0.0, flags[2] ? v[2] : 0.0};
+  }
+  // identity on the held directions, zero on the active ones
+  Mat3 held_identity() const { return Vec3(!flags[0], !flags[1], !flags[2]).asDiagonal(); }
+
+ private:
+  bool flags[3];
+};
+
+// Reciprocal condition number in the Frobenius norm, 3 / (|m| |m^-1|): 1 for a multiple of the
+// identity, between 1/kappa_2 and 3/kappa_2 otherwise, and like 1/kappa_2 invariant to
+// rotations and to the scale of m, at a fraction of the cost of an SVD. m^-1 comes from a
+// pivoted LU factorisation, which is backward stable: a cofactor inverse of a nearly singular
+// m can have a small norm. 0 if m is singular or not finite.
+inline double reciprocal_condition(const Mat3 &m)
+{
+  const double size = m.norm();
+  if (!(size > 0.0) || !std::isfinite(size)) return 0.0;
+  const double rcond = 3.0 / (size * Eigen::PartialPivLU<Mat3>(m).inverse().norm());
+  return std::isfinite(rcond) ? std::min(rcond, 1.0) : 0.0;
+}
+
+// largest principal log-stretch max_i |ln lambda_i| of a deformation gradient A (the
+// eigenvalues of A^T A are lambda_i^2); the held block of A is the identity and adds 0
+inline double largest_log_stretch(const Mat3 &A)
+{
+  const Eigen::SelfAdjointEigenSolver<Mat3> solver((A.transpose() * A).eval(),
+                                                   Eigen::EigenvaluesOnly);
+  const Vec3 squares = solver.eigenvalues();
+  if (!(squares.minCoeff() > 0.0)) return HUGE_VAL;
+  return 0.5 *
+      std::max(std::abs(std::log(squares.minCoeff())), std::abs(std::log(squares.maxCoeff())));
+}
+
+}    // namespace CSPH
+
+#endif

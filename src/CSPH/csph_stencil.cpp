@@ -1,0 +1,321 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+#include "csph_stencil.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "csph_cell_list.h"
+#include "csph_hourglass.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_csph_partners.h"
+#include "neigh_list.h"
+#include "update.h"
+
+#include <algorithm>
+#include <array>
+#include <memory>
+
+using namespace LAMMPS_NS;
+using CSPH::Mat3;
+using CSPH::Vec3;
+
+// below this reciprocal condition number a correction matrix is treated as singular
+static constexpr double RCOND_MIN = 1.0e-8;
+// below this one it is reported as ill-conditioned
+static constexpr double RCOND_WARN = 1.0e-4;
+// partners closer to the support radius than this fraction of it are left out
+static constexpr double SUPPORT_TIE = 1.0e-10;
+
+/* ---------------------------------------------------------------------- */
+
+CSPHStencil::CSPHStencil(LAMMPS *lmp, FixCSPHPartners *partners, const CSPH::Kernel &kernel_,
+                         const CSPH::ActiveDims &active_, const CSPHStencilClient &client_) :
+    Pointers(lmp),
+    store(partners), kernel(kernel_), active(active_), client(client_)
+{
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CSPHStencil::set_layout(const CSPHLayout &layout)
+{
+  rows = layout;
+  store->configure(rows.per_partner(), rows.per_atom());
+}
+
+/* ---------------------------------------------------------------------- */
+
+CSPHStencil::Row CSPHStencil::row(int j) const
+{
+  return {store->count(j), index.data() + offset[j], store->weights(j), rows.per_partner()};
+}
+
+int CSPHStencil::count(int j) const
+{
+  return store->count(j);
+}
+
+const double *CSPHStencil::values(int j) const
+{
+  return store->values(j);
+}
+
+double *CSPHStencil::values(int j)
+{
+  return store->values(j);
+}
+
+/* ----------------------------------------------------------------------
+   partners of owned atom j among `candidates`: other members whose kernel
+   offset (metric times fit offset, projected onto the active directions)
+   lies within its support, in ascending ID order so that every sum is
+   independent of how atoms are spread over processes
+------------------------------------------------------------------------- */
+
+void CSPHStencil::gather(int j, const Source &source, const std::string &command)
+{
+  const tagint *tag = atom->tag;
+  const double support = client.support(j);
+  const bool held_directions = active.count() < 3;
+  const Mat3 metric = source.metric ? Mat3(Eigen::Map<const CSPH::RowMajor3>(source.metric[j]))
+                                    : Mat3::Identity();
+  inside.clear();
+  for (const int k : candidates) {
+    if (tag[k] == tag[j] || !client.member(k)) continue;
+    double delta[3];
+    for (int d = 0; d < 3; d++) delta[d] = source.fit[k][d] - source.fit[j][d];
+    if (source.minimum_image) domain->minimum_image(FLERR, delta);
+    const Vec3 offset(delta[0], delta[1], delta[2]);
+    const Vec3 fit = active.project(offset);
+    const double distance = active.project(metric * fit).norm();
+    // lattice neighbours exactly at the support radius carry no kernel weight but would enter
+    // the unweighted moment of the Hessian correction depending on round-off: leave them out
+    if (distance >= support * (1.0 - SUPPORT_TIE)) continue;
+    // with a metric, partners must also lie within the support in the search positions, so
+    // that any candidate list reaching the support finds the same partners
+    if (source.metric &&
+        active.project(Vec3::Map(source.search[k]) - Vec3::Map(source.search[j])).norm() >=
+            support * (1.0 - SUPPORT_TIE))
+      continue;
+    if (held_directions && (offset - fit).norm() > 1.0e-8 * support)
+      error->one(FLERR,
+                 "{}: atoms {} and {} are offset by {} in a held direction: with the "
+                 "active keyword the body must be a single line or layer of particles",
+                 command, tag[j], tag[k], (offset - fit).norm());
+    inside.push_back({tag[k], k, fit, distance});
+  }
+  // ghost images of one atom share its ID: keep the one with the lowest index
+  std::sort(inside.begin(), inside.end(), [](const Candidate &a, const Candidate &b) {
+    return a.id < b.id || (a.id == b.id && a.index < b.index);
+  });
+  int n = 0;
+  for (size_t c = 0; c < inside.size(); c++) {
+    if (c > 0 && inside[c].id == inside[c - 1].id) continue;
+    found.index.push_back(inside[c].index);
+    found.fit.push_back(inside[c].fit);
+    found.distance.push_back(inside[c].distance);
+    n++;
+  }
+  found.count[j] = n;
+}
+
+/* ----------------------------------------------------------------------
+   partners and weights of all owned members in the source configuration
+------------------------------------------------------------------------- */
+
+void CSPHStencil::build(const Source &source, const std::string &command)
+{
+  find_partners(source, command);
+  double worst = 1.0;
+  tagint worst_atom = 0;
+  int poor = 0;
+  for (int j = 0, first = 0; j < atom->nlocal; first += found.count[j], j++) {
+    if (source.only && !source.only[j]) continue;
+    if (!client.member(j)) {
+      store->set_partners(j, 0, nullptr);
+      continue;
+    }
+    const double rcond = store_row(j, first, source, command);
+    if (rcond >= RCOND_WARN) continue;
+    poor++;
+    if (rcond < worst) {
+      worst = rcond;
+      worst_atom = atom->tag[j];
+    }
+  }
+  warn_ill_conditioned(poor, worst, worst_atom, command);
+  store->mark_built();
+}
+
+/* ----------------------------------------------------------------------
+   partners of all owned members among the candidates: neighbor list rows
+   or the bins over the search positions; makes room for them in the store
+------------------------------------------------------------------------- */
+
+void CSPHStencil::find_partners(const Source &source, const std::string &command)
+{
+  const int nlocal = atom->nlocal;
+  found.count.assign(nlocal, 0);
+  found.index.clear();
+  found.fit.clear();
+  found.distance.clear();
+  std::vector<std::array<double, 3>> points;
+  std::unique_ptr<CSPH::CellList> cells;
+  if (!source.list) {
+    points.resize(nlocal + atom->nghost);
+    for (size_t i = 0; i < points.size(); i++)
+      for (int d = 0; d < 3; d++) points[i][d] = source.search[i][d];
+    const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
+                              domain->zperiodic != 0};
+    double bin = 0.0;
+    for (int j = 0; j < nlocal; j++)
+      if (client.member(j)) bin = std::max(bin, client.support(j));
+    cells = std::make_unique<CSPH::CellList>(points, bin > 0.0 ? bin : 1.0, periodic, domain->boxlo,
+                                             domain->boxhi);
+  }
+  int mymax = 0;
+  for (int j = 0; j < nlocal; j++) {
+    if (!client.member(j) || (source.only && !source.only[j])) continue;
+    if (source.list) {
+      const int *neighbors = source.list->firstneigh[j];
+      candidates.resize(source.list->numneigh[j]);
+      for (int c = 0; c < source.list->numneigh[j]; c++) candidates[c] = neighbors[c] & NEIGHMASK;
+    } else {
+      cells->near(points[j], candidates);
+    }
+    gather(j, source, command);
+    mymax = std::max(mymax, found.count[j]);
+  }
+  int maxpartner = 0;
+  MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
+  store->reserve(maxpartner);
+}
+
+/* ----------------------------------------------------------------------
+   weights of owned atom j from its partners found.*[first ...]; returns the
+   reciprocal condition number of its correction matrix
+------------------------------------------------------------------------- */
+
+double CSPHStencil::store_row(int j, int first, const Source &source, const std::string &command)
+{
+  const int n = found.count[j];
+  const double support = client.support(j);
+  if (n == 0)
+    error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command,
+               atom->tag[j], support);
+  const int *partners = found.index.data() + first;
+  id_scratch.resize(n);
+  volume_scratch.resize(n);
+  weight_scratch.resize(n);
+  gradient_scratch.resize(n);
+  for (int k = 0; k < n; k++) {
+    id_scratch[k] = atom->tag[partners[k]];
+    volume_scratch[k] = source.volumes[partners[k]];
+  }
+  const CSPH::GradientFit fit = CSPH::least_squares_gradient(
+      kernel, support, active, n, found.distance.data() + first, found.fit.data() + first,
+      volume_scratch.data(), gradient_scratch.data(), weight_scratch.data());
+  if (fit.rcond < RCOND_MIN)
+    error->one(FLERR,
+               "{}: gradient correction matrix of atom {} is singular (reciprocal "
+               "condition {:.3g}) with {} partners within support {}: the partners are too few "
+               "or lie on a line or plane; increase the support radius, or use the active "
+               "keyword for a 1-D or 2-D body",
+               command, atom->tag[j], fit.rcond, n, support);
+  double *row = store->set_partners(j, n, id_scratch.data());
+  const int stride = rows.per_partner();
+  for (int k = 0; k < n; k++)
+    for (int d = 0; d < 3; d++) row[stride * k + CSPHLayout::GRADIENT + d] = gradient_scratch[k][d];
+  if (rows.hourglass) {
+    const double c = CSPH::hourglass_coefficient(client.hourglass_stiffness(j), source.volumes[j],
+                                                 fit.moment, active.count());
+    for (int k = 0; k < n; k++) row[stride * k + rows.hourglass_weight()] = c * weight_scratch[k];
+    Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = c * fit.moment;
+  }
+  if (rows.eta) {
+    const CSPHBuiltRow built{n,
+                             partners,
+                             found.fit.data() + first,
+                             found.distance.data() + first,
+                             volume_scratch.data(),
+                             gradient_scratch.data(),
+                             support};
+    client.eta_weights(j, built, row);
+  }
+  return fit.rcond;
+}
+
+/* ----------------------------------------------------------------------
+   one warning for all processes: how many particles, and the worst one
+------------------------------------------------------------------------- */
+
+void CSPHStencil::warn_ill_conditioned(int poor, double worst, tagint worst_atom,
+                                       const std::string &command) const
+{
+  int total = 0;
+  double global_worst = 1.0;
+  MPI_Allreduce(&poor, &total, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&worst, &global_worst, 1, MPI_DOUBLE, MPI_MIN, world);
+  tagint mine = worst == global_worst ? worst_atom : 0, atom_id = 0;
+  MPI_Allreduce(&mine, &atom_id, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (total > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "{}: {} particles have an ill-conditioned gradient correction (worst: atom "
+                   "{}, reciprocal condition {:.3g}): their gradients amplify round-off; check "
+                   "the particle layout or increase the support radius",
+                   command, total, atom_id, global_worst);
+}
+
+/* ----------------------------------------------------------------------
+   map partner IDs to local indices; needed after every reneighboring
+------------------------------------------------------------------------- */
+
+void CSPHStencil::refresh_indices(const std::string &command)
+{
+  const int nlocal = atom->nlocal;
+  offset.resize(nlocal + 1);
+  offset[0] = 0;
+  for (int j = 0; j < nlocal; j++) offset[j + 1] = offset[j] + store->count(j);
+  index.resize(offset[nlocal]);
+  for (int j = 0; j < nlocal; j++) {
+    const int n = store->count(j);
+    if (n == 0 && client.member(j))
+      error->one(FLERR,
+                 "{}: atom {} has no reference partners: atoms created after the first "
+                 "run are not part of the reference configuration",
+                 command, atom->tag[j]);
+    const tagint *ids = store->ids(j);
+    for (int k = 0; k < n; k++) {
+      const int m = atom->map(ids[k]);
+      if (m < 0)
+        error->one(FLERR,
+                   "{}: partner {} of atom {} is missing at step {}: it was deleted, or the "
+                   "body deformed beyond the ghost cutoff {}; raise it with comm_modify cutoff",
+                   command, ids[k], atom->tag[j], update->ntimestep, comm->get_comm_cutoff());
+      index[offset[j] + k] = domain->closest_image(j, m);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double CSPHStencil::memory_usage() const
+{
+  return double(index.capacity() + offset.capacity()) * sizeof(int);
+}
