@@ -10,6 +10,8 @@ import subprocess
 import time
 from dataclasses import dataclass, field
 
+import numpy as np
+
 
 @dataclass
 class Run:
@@ -20,7 +22,16 @@ class Run:
     log: dict = field(default_factory=dict)
     series: list = None       # rows of the time-series file, if it names one
     series_file: str = None
+    header: list = None       # its column names (fix ave/time: TimeStep v_t ...)
     rss_kb: int = 0
+
+    def column(self, name):
+        """the named column of the time series (fix ave/time names: v_t, c_mode_ave, ...);
+        empty if the run wrote none"""
+        if not self.series or not self.header or name not in self.header:
+            return np.zeros(0)
+        index = self.header.index(name)
+        return np.array([row[index] for row in self.series])
 
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -50,19 +61,23 @@ def read_log(path):
 
 
 def read_series(path):
-    """numeric rows of a fix ave/time or fix print file"""
-    rows = []
+    """numeric rows of a fix ave/time or fix print file, and the column names of its last
+    comment line"""
+    rows, header = [], []
     if not os.path.exists(path):
-        return rows
+        return rows, header
     with open(path) as series:
         for line in series:
-            if line.startswith("#") or not line.strip():
+            if line.startswith("#"):
+                header = line[1:].split()
+                continue
+            if not line.strip():
                 continue
             try:
                 rows.append([float(v) for v in line.split()])
             except ValueError:
                 continue
-    return rows
+    return rows, header
 
 
 class Runner:
@@ -99,7 +114,7 @@ class Runner:
                                 stderr=subprocess.DEVNULL).returncode
         run.log = read_log(log)
         if run.series_file:
-            run.series = read_series(self.path(run.series_file))
+            run.series, run.header = read_series(self.path(run.series_file))
         try:
             with open(rss) as f:
                 run.rss_kb = int(f.read().split()[-1])
@@ -123,8 +138,8 @@ class Runner:
         for run in runs:
             if run.name in self.done:
                 done = self.done[run.name]
-                run.rc, run.log, run.series, run.rss_kb = done.rc, done.log, done.series, \
-                    done.rss_kb
+                run.rc, run.log, run.series, run.header, run.rss_kb = \
+                    done.rc, done.log, done.series, done.header, done.rss_kb
             else:
                 self.done[run.name] = run
         return runs

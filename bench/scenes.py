@@ -5,32 +5,42 @@ import os
 
 import numpy as np
 
+import csph_metrics as metrics
 from report import cost, write_table, plot_error_cost
 from runner import Run
 
 ALL = ["bar", "cylinder", "cylinder_small", "hard", "performance"]
 
-# The stabilisation parameter: the paper's 0.3 in 1-D; in 3-D, where the lattice symbol of the
+# The paper's stabilisation parameter: 0.3 in 1-D; in 3-D, where the lattice symbol of the
 # stabilised gradient with h = (R/2)(1,1,1) is about 3.5 times weaker (method.md, Appendix A),
-# 1.0 (pair_csph_ulsph.rst, "Choosing eta")
+# 1.0 (pair_csph_ulsph.rst, "Choosing eta in 3d")
 ETA_1D, ETA_3D = 0.3, 1.0
 
 
 def formulations(eta):
-    """CSPH formulations: (label, pair style); the 1-D bar adds "active x" """
-    return [("TL", "csph/tlsph"), ("UL3", "csph/ulsph update 3"),
-            ("UL20", "csph/ulsph update 20"), ("SUL3", f"csph/ulsph update 3 eta {eta}"),
-            ("SUL20", f"csph/ulsph update 20 eta {eta}")]
+    """CSPH formulations: (label, pair style); the 1-D bar adds "active x". TL0 is the total
+    Lagrangian form without hourglass control, TL and UL the package defaults (hourglass 0.25,
+    direct updated Lagrangian), PUL and PSUL the paper's incremental forms"""
+    return [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
+            ("UL3", "csph/ulsph update 3"), ("UL20", "csph/ulsph update 20"),
+            ("PUL3", "csph/ulsph update 3 gradient incremental hourglass 0"),
+            ("PUL20", "csph/ulsph update 20 gradient incremental hourglass 0"),
+            ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {eta}"),
+            ("PSUL20", f"csph/ulsph update 20 gradient incremental eta {eta}")]
 
 
 FORMULATIONS = formulations(ETA_3D)
+# the 3-D scenes leave out the paper's standard form, which fails there (hard cases, bar), and
+# run its eta form only where it is affordable: fix csph/dt gives it a 4 eta times smaller
+# step (its 1-D zig-zag frequency), 4 times at eta = 1
+CYLINDER_FORMS = [f for f in FORMULATIONS if f[0] in ("TL0", "TL", "UL3", "UL20", "PSUL3")]
+PERFORMANCE_FORMS = CYLINDER_FORMS
 MACHDYN = [("MACHDYN hg0", 0.0), ("MACHDYN hg10", 10.0)]
 
 # bar parameter set A: L = 1 m, c = 500 m/s, v0 = 5 m/s
 BAR_C, BAR_L = 500.0, 1.0
-# cylinder: CSPH columns of <out>.tip.dat, and MACHDYN's
-CYL_CSPH = {"t": 1, "u": slice(2, 5), "energy": 8, "mode_max": 9, "mode_ave": 10}
-CYL_MACHDYN = {"t": 1, "u": slice(2, 5), "energy": 5}
+# names of the time-series columns (fix ave/time of the inputs)
+TIP = ["v_ux", "v_uy", "v_uz"]
 COLUMNS = ["scene", "formulation", "resolution", "particles", "steps", "ranks", "wall_s",
            "wall_per_sim_s", "us_per_particle_step", "pair_us_per_particle_step", "error",
            "energy_drift", "mode_ave_max", "peak_rss_mb", "note"]
@@ -47,11 +57,6 @@ def here(*parts):
 
 def example(*parts):
     return os.path.join(os.path.dirname(here()), "examples", *parts)
-
-
-def drift(energy):
-    energy = np.asarray(energy)
-    return float(np.max(np.abs(energy - energy[0])) / abs(energy[0])) if len(energy) else math.nan
 
 
 def failure_note(run):
@@ -89,8 +94,8 @@ def bar_measure(run):
     umax = run.v0 * BAR_L / (4.0 * BAR_C)
     error = math.nan
     if run.rc == 0 and len(rows):
-        error = float(np.sqrt(np.mean(((rows[:, 2] - rows[:, 3]) / umax) ** 2)))
-    return error, drift(rows[:, 6]) if len(rows) else math.nan
+        error = metrics.rms_relative(run.column("v_uB"), run.column("v_uexact"), umax)
+    return error, metrics.drift(run.column("v_etotal"))
 
 
 def bar(runner, quick, info):
@@ -107,7 +112,7 @@ def bar(runner, quick, info):
                          note=failure_note(run)))
     text = ["## 1-D bar (parameter set A, 2 periods)", "",
             "error = rms(u_B - exact)/u_max against the analytic solution; energy drift = "
-            f"max |E - E0|/E0; cost on one core (two runs at a time). SUL: eta = {ETA_1D}."]
+            f"max |E - E0|/E0; cost on one core (two runs at a time). PSUL: eta = {ETA_1D}."]
     return text + finish_scene(runner, "bar", rows, "1-D bar: error against cost")
 
 
@@ -140,48 +145,39 @@ def cylinder_run(runner, label, spacing, vx, tend, pair=None, hg=None, tag="", p
              str(steps), "-var", "out", name]
     run = Run(name, args)
     run.series_file = f"{name}.tip.dat"
-    run.label, run.resolution, run.columns = label, spacing, CYL_CSPH if hg is None else CYL_MACHDYN
+    run.label, run.resolution = label, spacing
     return run
 
 
 def tip_history(run):
-    rows = np.array(run.series) if run.series else np.zeros((0, 11))
-    if not len(rows):
-        return rows[:, :1].ravel(), np.zeros((0, 3))
-    return rows[:, run.columns["t"]], rows[:, run.columns["u"]]
+    return run.column("v_t"), np.column_stack([run.column(c) for c in TIP]) \
+        if run.series else np.zeros((0, 3))
 
 
 def tip_error(run, reference):
-    """rms over time of |u_tip - u_ref| / max |u_ref|, the reference interpolated in time"""
+    """rms over time of |u_tip - u_ref| / max |u_ref| (csph_metrics.tip_error)"""
     if run.rc != 0 or not run.series:
         return math.nan
-    t, u = tip_history(run)
-    tr, ur = tip_history(reference)
-    keep = t <= tr[-1]
-    ref = np.column_stack([np.interp(t[keep], tr, ur[:, c]) for c in range(3)])
-    scale = np.max(np.linalg.norm(ur, axis=1))
-    return float(np.sqrt(np.mean(np.sum((u[keep] - ref) ** 2, axis=1))) / scale)
+    return metrics.tip_error(*tip_history(run), *tip_history(reference))
 
 
 def energy_and_mode(run):
     """energy drift and the largest mean zero-energy-mode indicator (CSPH runs) of a run"""
-    rows = np.array(run.series) if run.series else None
-    energy = drift(rows[:, run.columns["energy"]]) if rows is not None else math.nan
-    mode = float(np.max(rows[:, run.columns["mode_ave"]])) \
-        if rows is not None and "mode_ave" in run.columns else math.nan
-    return energy, mode
+    mode = run.column("c_mode_ave")
+    return metrics.drift(run.column("v_etotal")), float(np.max(mode)) if len(mode) else math.nan
 
 
 def cylinder_measure(run, reference):
     return (tip_error(run, reference),) + energy_and_mode(run)
 
 
-def cylinder_scene(runner, quick, scene, vx, tend, with_machdyn, title):
+def cylinder_scene(runner, quick, scene, vx, tend, with_machdyn, title, forms=None):
     sizes = [0.081] if quick else [0.081, 0.0648, 0.054]
     finest = 0.0648 if quick else 0.0405
-    reference = cylinder_run(runner, "TL", finest, vx, tend, pair="csph/tlsph", tag=f"_{scene}")
+    reference = cylinder_run(runner, "TL0", finest, vx, tend, pair="csph/tlsph hourglass 0",
+                             tag=f"_{scene}")
     runs = [cylinder_run(runner, label, h, vx, tend, pair=pair, tag=f"_{scene}")
-            for h in sizes for label, pair in FORMULATIONS]
+            for h in sizes for label, pair in (forms or CYLINDER_FORMS)]
     if with_machdyn:
         runs += [cylinder_run(runner, label, h, vx, tend, hg=hg, tag=f"_{scene}")
                  for h in sizes for label, hg in MACHDYN]
@@ -195,18 +191,19 @@ def cylinder_scene(runner, quick, scene, vx, tend, with_machdyn, title):
                          note=failure_note(run)))
     text = [f"## {title}", "",
             f"Tip (top-centre) displacement history to t = {tend} s against total Lagrangian "
-            f"CSPH at h = {finest} ({reference.log.get('atoms')} particles), the finest "
+            f"CSPH without hourglass control at h = {finest} ({reference.log.get('atoms')} "
+            f"particles), the finest "
             f"affordable resolution (not a Richardson extrapolation): error = rms over time of "
             f"|u - u_ref| / max |u_ref|. Energy drift = max |E - E0|/E0; mode = largest mean "
-            f"zero-energy-mode indicator (compute csph/atom nonaffine). Initial velocity "
-            f"{vx} m/s; SUL: eta = {ETA_3D}."]
+            f"zero-energy-mode indicator (compute csph/atom hourglass). Initial velocity "
+            f"{vx} m/s; PSUL: eta = {ETA_3D}."]
     text += convergence_note(rows, sizes)
     return text + finish_scene(runner, scene, rows, title)
 
 
 def convergence_note(rows, sizes):
     """observed order of the TL tip error between successive resolutions"""
-    tl = {r["resolution"]: r["error"] for r in rows if r["formulation"] == "TL"}
+    tl = {r["resolution"]: r["error"] for r in rows if r["formulation"] == "TL0"}
     errors = [tl.get(f"h={h:g}", math.nan) for h in sizes]
     orders = [math.log(errors[i] / errors[i + 1]) / math.log(sizes[i] / sizes[i + 1])
               for i in range(len(sizes) - 1) if errors[i] > 0 and errors[i + 1] > 0]
@@ -218,7 +215,8 @@ def convergence_note(rows, sizes):
 
 def cylinder_large(runner, quick, info):
     return cylinder_scene(runner, quick, "cylinder", 1.88, 2.5, False,
-                          "3-D bending cylinder at the paper's 1.88 m/s (CSPH only)")
+                          "3-D bending cylinder at the paper's 1.88 m/s (CSPH only)",
+                          forms=[f for f in CYLINDER_FORMS if f[0] != "PSUL3"])
 
 
 def cylinder_small(runner, quick, info):
@@ -258,107 +256,198 @@ def standard_checks(run, energy, mode=None, energy_bound=0.01, mode_bound=0.1):
     return checks
 
 
-def hard_cases(runner, quick, info):
-    cases = []    # (case, run, checks-function)
-    # reference update every step: 20 periods of the bar, 3 of the cylinder (stabilised UL)
-    bar_periods = 5 if quick else 20
-    tl_long = bar_run("TL", 40, periods=bar_periods, pair="csph/tlsph", tag="_long")
-    sul1 = bar_run("SUL1", 40, periods=bar_periods, pair=f"csph/ulsph update 1 eta {ETA_1D}",
-                   tag="_long")
-    ul1 = bar_run("UL1", 40, periods=bar_periods, pair="csph/ulsph update 1", tag="_long")
-    runs = [tl_long, sul1, ul1]
+def bar_cases(quick):
+    """reference updates every step on the bar, and the bar at v0/c = 0.05"""
+    periods = 5 if quick else 20
+    reference = bar_run("TL0", 40, periods=periods, pair="csph/tlsph hourglass 0", tag="_long")
+    every = [bar_run(label, 40, periods=periods, pair=pair, tag="_long") for label, pair in
+             (("UL1", "csph/ulsph update 1"), ("UL1 d0", "csph/ulsph update 1 distortion 0"),
+              ("PUL1", "csph/ulsph update 1 gradient incremental hourglass 0"),
+              ("PSUL1", f"csph/ulsph update 1 gradient incremental eta {ETA_1D}"))]
 
     def update_every_step(run):
         error, energy = bar_measure(run)
-        tl_error = bar_measure(tl_long)[0]
+        tl_error = bar_measure(reference)[0]
         return standard_checks(run, energy) + [
-            ("error / TL error", error / tl_error, 1.5, error <= 1.5 * tl_error)]
-    cases += [(f"bar, update every step, {bar_periods} periods", r, update_every_step)
-              for r in (sul1, ul1)]
-
-    cyl_periods_t = 4.0 if quick else 11.6
-    cyl_tl = cylinder_run(runner, "TL", 0.081, 0.188, cyl_periods_t, pair="csph/tlsph",
-                          tag="_update1")
-    cyl_sul1 = cylinder_run(runner, "SUL1", 0.081, 0.188, cyl_periods_t,
-                            pair=f"csph/ulsph update 1 eta {ETA_3D}", tag="_update1")
-    runs += [cyl_tl, cyl_sul1]
-
-    def cylinder_every_step(run):
-        error, energy, mode = cylinder_measure(run, cyl_tl)
-        return standard_checks(run, energy, mode) + [("tip error vs TL", error, 0.1,
-                                                      error <= 0.1)]
-    cases.append((f"cylinder 0.188 m/s, update every step, {cyl_periods_t} s (~"
-                  f"{cyl_periods_t / 3.87:.1f} periods)", cyl_sul1, cylinder_every_step))
-
-    # large amplitude: the bar at v0/c = 0.05
+            ("error / TL0 error", error / tl_error, 1.5, error <= 1.5 * tl_error)]
     large = [bar_run(label, 40, v0=25.0, pair=pair, tag="_v25")
-             for label, pair in formulations(ETA_1D) if label in ("TL", "UL3", "SUL3")]
-    runs += large
+             for label, pair in formulations(ETA_1D) if label in ("TL", "UL3", "PUL3", "PSUL3")]
 
     def large_amplitude(run):
         error, energy = bar_measure(run)
         return standard_checks(run, energy) + [("rms error", error, 0.2, error <= 0.2)]
-    cases += [("bar at v0/c = 0.05", r, large_amplitude) for r in large]
+    return [reference] + every + large, \
+        [(f"bar, update every step, {periods} periods", r, update_every_step) for r in every] + \
+        [("bar at v0/c = 0.05", r, large_amplitude) for r in large]
 
-    # irregular particles: the cylinder perturbed by up to 20 % of the spacing, against the
-    # reference of the cylinder_small scene (the same runs, done once if both scenes run)
+
+def cylinder_cases(runner, quick):
+    """update every step at small amplitude, perturbed particles, nu = 0.499, a coarse body,
+    and the paper's amplitude over 4.5 s with updates every 3 steps"""
+    cases, runs = [], []
+    duration = 4.0 if quick else 11.6
+    every_ref = cylinder_run(runner, "TL0", 0.081, 0.188, duration, pair="csph/tlsph hourglass 0",
+                             tag="_update1")
+    every = [cylinder_run(runner, label, 0.081, 0.188, duration, pair=pair, tag="_update1")
+             for label, pair in (("UL1 d0", "csph/ulsph update 1 distortion 0"),
+                                 ("PSUL1", f"csph/ulsph update 1 gradient incremental eta "
+                                           f"{ETA_3D}"))]
+    runs += [every_ref] + every
+
+    def every_step(run):
+        error, energy, mode = cylinder_measure(run, every_ref)
+        return standard_checks(run, energy, mode) + [("tip error vs TL0", error, 0.1,
+                                                      error <= 0.1)]
+    cases += [(f"cylinder 0.188 m/s, update every step, {duration} s", r, every_step)
+              for r in every]
+
     fine = 0.0648 if quick else 0.0405
-    reference = cylinder_run(runner, "TL", fine, 0.188, 2.0, pair="csph/tlsph",
+    reference = cylinder_run(runner, "TL0", fine, 0.188, 2.0, pair="csph/tlsph hourglass 0",
                              tag="_cylinder_small")
-    regular = cylinder_run(runner, "TL", 0.081, 0.188, 2.0, pair="csph/tlsph",
+    regular = cylinder_run(runner, "TL0", 0.081, 0.188, 2.0, pair="csph/tlsph hourglass 0",
                            tag="_cylinder_small")
     perturbed = [cylinder_run(runner, label, 0.081, 0.188, 2.0, pair=pair, tag="_perturbed",
                               perturb=0.2)
-                 for label, pair in FORMULATIONS if label in ("TL", "SUL3")]
+                 for label, pair in FORMULATIONS if label in ("TL0", "TL", "UL3", "PSUL3")]
     runs += [reference, regular] + perturbed
 
     def irregular(run):
         error, energy, mode = cylinder_measure(run, reference)
         bound = 2.0 * tip_error(regular, reference)
         return standard_checks(run, energy) + [
-            (f"tip error vs h = {fine} TL (bound: twice the regular lattice's)", error, bound,
+            (f"tip error vs h = {fine} TL0 (bound: twice the regular lattice's)", error, bound,
              error <= bound)]
     cases += [("cylinder 0.188 m/s, particles perturbed by 20 % h", r, irregular)
               for r in perturbed]
 
-    # near-incompressible: nu = 0.499 (E = 1 MPa)
     incompressible = "neohookean mu 333555.7038 kappa 166666666.7"
     stiff = [] if quick else [
         cylinder_run(runner, label, 0.081, 0.188, 1.0, pair=pair, tag="_nu0.499",
                      material=incompressible)
-        for label, pair in FORMULATIONS if label in ("TL", "SUL3")]
-    runs += stiff
-
-    def stable_without_modes(run):
-        return standard_checks(run, *energy_and_mode(run))
-    cases += [("cylinder 0.188 m/s, nu = 0.499, 1 s", r, stable_without_modes) for r in stiff]
-
-    # twisting column
-    runner.shell(["/usr/bin/python3", here("make_column.py"), "column.data"])
-    twist = [Run(f"column_{label}", ["-in", here("in.csph_column"), "-var", "data",
-                                      "column.data", "-var", "pair", pair, "-var", "out",
-                                      f"column_{label}", "-var", "tend",
-                                      "0.1" if quick else "0.3"])
-             for label, pair in FORMULATIONS if label in ("TL", "SUL3")]
-    for run in twist:
-        run.series_file = f"{run.name}.tip.dat"
-        run.columns = CYL_CSPH
-    runs += twist
-    cases += [("twisting column, omega 100 rad/s", r, stable_without_modes) for r in twist]
-
-    # coarse: 4 particles across the radius (h = R/3), the paper's amplitude
+        for label, pair in FORMULATIONS if label in ("TL", "UL3", "PSUL3")]
     coarse = [cylinder_run(runner, label, 0.32 / 3.0, 1.88, 2.0 if quick else 4.0, pair=pair,
                            tag="_coarse")
-              for label, pair in FORMULATIONS if label in ("TL", "SUL3", "SUL20")]
-    runs += coarse
+              for label, pair in FORMULATIONS if label in ("TL", "UL3", "PSUL3", "PSUL20")]
+    runs += stiff + coarse
+    cases += [("cylinder 0.188 m/s, nu = 0.499, 1 s", r, stable_without_modes) for r in stiff]
     cases += [("cylinder 1.88 m/s, 4 particles across the radius", r, stable_without_modes)
               for r in coarse]
 
+    large_ref = cylinder_run(runner, "TL0", 0.081, 1.88, 4.5, pair="csph/tlsph hourglass 0",
+                             tag="_large")
+    large = [cylinder_run(runner, label, 0.081, 1.88, 4.5, pair=pair, tag="_large")
+             for label, pair in FORMULATIONS if label in ("TL", "UL3", "PSUL3")]
+    runs += [large_ref] + large
+
+    def paper_amplitude(run):
+        error, energy, mode = cylinder_measure(run, large_ref)
+        out_of_plane = float(np.max(np.abs(run.column("v_uy")))) if run.series else math.nan
+        amplitude = float(np.max(np.abs(large_ref.column("v_ux"))))
+        return standard_checks(run, energy) + [
+            ("tip error vs TL0", error, 0.05, error <= 0.05),
+            ("out-of-plane tip / amplitude", out_of_plane / amplitude, 1e-6,
+             out_of_plane <= 1e-6 * amplitude)]
+    cases += [("cylinder 1.88 m/s, 4.5 s (update 3 for UL)", r, paper_amplitude) for r in large]
+    return runs, cases
+
+
+def stable_without_modes(run):
+    return standard_checks(run, *energy_and_mode(run))
+
+
+def plate_cases(quick):
+    """the oscillating plate (dx = H/10) over 5 periods"""
+    periods = 1 if quick else 5
+    styles = [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
+              ("UL1", "csph/ulsph update 1"), ("UL3", "csph/ulsph update 3"),
+              ("UL20", "csph/ulsph update 20"),
+              ("UL20 d0.05", "csph/ulsph update 20 distortion 0.05"),
+              ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")]
+    runs = []
+    for label, pair in styles:
+        run = Run(f"plate_{label.replace(' ', '_')}",
+                  ["-in", example("plate2d", "in.plate2d"), "-var", "pair", pair, "-var",
+                   "periods", str(periods), "-var", "out", f"plate_{label.replace(' ', '_')}"])
+        run.series_file = f"{run.name}.tip.dat"
+        run.label = label
+        runs.append(run)
+    reference = runs[0]
+
+    def measures(run):
+        t, uy = run.column("v_t"), run.column("v_uy")
+        return metrics.period(t, uy), metrics.amplitude_ratio(t, uy)
+
+    def oscillates(run):
+        period, ratio = measures(run) if run.rc == 0 else (math.nan, math.nan)
+        tl_period = measures(reference)[0]
+        change = abs(period / tl_period - 1.0)
+        energy = metrics.drift(run.column("v_etotal"))
+        return standard_checks(run, energy) + [
+            ("period vs TL0", change, 0.02, change <= 0.02),
+            ("1 - last/first amplitude", 1.0 - ratio, 0.03, ratio > 0.97)]
+    return runs, [(f"plate dx = H/10, {periods} periods", r, oscillates) for r in runs[1:]]
+
+
+def column_cases(runner, quick):
+    """the twisting column (SPHinXsys), h = 1/6 and 1/10, to 0.5 s"""
+    runs, cases = [], []
+    for h in (1.0 / 6.0,) if quick else (1.0 / 6.0, 0.1):
+        data = f"column_h{h:.4f}.data"
+        runner.shell(["/usr/bin/python3", example("column", "make_column.py"), "--spacing",
+                      repr(h), data])
+        for label, pair in (("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
+                            ("UL3", "csph/ulsph update 3")):
+            run = Run(f"column_{label}_h{h:.4f}",
+                      ["-in", example("cylinder", "in.cylinder"), "-var", "data", data,
+                       "-var", "spacing", repr(h), "-var", "material",
+                       f"file {example('column', 'materials.csph')} column_rubber",
+                       "-var", "vx", "0.0", "-var", "omega", "100.0", "-var", "height", "6.0",
+                       "-var", "tend", "0.5", "-var", "pair", pair, "-var", "out",
+                       f"column_{label}_h{h:.4f}"])
+            run.series_file = f"{run.name}.tip.dat"
+            run.label = label
+            runs.append(run)
+            cases.append((f"twisting column, h = {h:.4g}, 0.5 s", run, twisted))
+    return runs, cases
+
+
+def twisted(run):
+    energy, mode = energy_and_mode(run)
+    largest = float(np.max(run.column("c_mode_max"))) if run.series else math.nan
+    return standard_checks(run, energy, mode, energy_bound=0.005, mode_bound=0.05) + [
+        ("max mode indicator", largest, 0.5, largest <= 0.5)]
+
+
+def spin_cases():
+    """a freely spinning square, one turn"""
+    runs = []
+    for label, pair in (("TL", "csph/tlsph"), ("UL3 d0", "csph/ulsph update 3 distortion 0"),
+                        ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}"),
+                        ("PSUL3 local", f"csph/ulsph update 3 gradient incremental eta "
+                                        f"{ETA_3D} hframe local")):
+        run = Run(f"spin_{label.replace(' ', '_')}",
+                  ["-in", here("in.spin2d"), "-var", "pair", pair, "-var", "out",
+                   f"spin_{label.replace(' ', '_')}"])
+        run.series_file = f"{run.name}.tip.dat"
+        run.label = label
+        runs.append(run)
+    return runs, [("free rotation, one turn", r, stable_without_modes) for r in runs]
+
+
+def hard_cases(runner, quick, info):
+    runs, cases = bar_cases(quick)
+    for more_runs, more_cases in (cylinder_cases(runner, quick), plate_cases(quick),
+                                  column_cases(runner, quick), spin_cases()):
+        runs += more_runs
+        cases += more_cases
     runner.execute(runs)
     lines = ["## Hard cases", "",
              "Each case passes when every check holds. Energy drift = max |E - E0|/E0; mean "
              "mode indicator = largest over time of the particle mean of compute csph/atom "
-             "nonaffine (the fraction of the partner offsets that F does not explain).", "",
+             "hourglass (the part of the partner offsets that the mean F of each pair does "
+             "not explain). TL0: total Lagrangian without hourglass control; TL, UL: the "
+             "defaults; PUL, PSUL: the paper's incremental forms; d0: every stencil rebuilt at "
+             "every update.", "",
              "| case | formulation | verdict | checks |", "|---|---|---|---|"]
     csv = ["case,formulation,pass,checks,note"]
     for case, run, checks in cases:
@@ -389,7 +478,7 @@ def performance(runner, quick, info):
     # every case twice, interleaved, keeping the faster: the host's speed drifts by tens of %
     for repeat in (1, 2):
         for h in (big, small):
-            for label, pair in FORMULATIONS:
+            for label, pair in PERFORMANCE_FORMS:
                 runs.append(cylinder_run(runner, label, h, 1.88, 0, pair=pair,
                                          tag=f"_perf{repeat}", steps=steps))
             runs.append(cylinder_run(runner, "MACHDYN hg10", h, 1.88, 0, hg=10.0,
@@ -428,11 +517,13 @@ def performance(runner, quick, info):
         return (a.rss_kb - b.rss_kb) * 1024.0 / natoms if natoms > 0 else math.nan
 
     tl, machdyn = per_step("TL"), per_step("MACHDYN hg10")
+    plain = per_step("TL0")
     speedup = tl / (per_step("TL", ranks=2) / 2.0)
     targets = [
         ("TL µs per particle-step", tl, "<= 1", tl <= 1.0),
+        ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
         ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
-        ("SUL3 / TL", per_step("SUL3") / tl, "<= 2.5", per_step("SUL3") / tl <= 2.5),
+        ("PSUL3 / TL", per_step("PSUL3") / tl, "<= 2.5", per_step("PSUL3") / tl <= 2.5),
         ("UL3 / TL", per_step("UL3") / tl, "<= 1.5", per_step("UL3") / tl <= 1.5),
         ("UL20 / TL", per_step("UL20") / tl, "<= 1.5", per_step("UL20") / tl <= 1.5),
         ("2 ranks / 1 rank speed-up (TL)", speedup, ">= 1.8", speedup >= 1.8),
@@ -443,7 +534,7 @@ def performance(runner, quick, info):
     natoms = by[("TL", big, 1)].log.get("atoms")
     lines = ["## Performance (cylinder, one run at a time)", "",
              f"{natoms} particles (h = {big}), {steps} steps from the initial state at "
-             f"1.88 m/s, SUL with eta = {ETA_3D}; the faster of two runs of each case, "
+             f"1.88 m/s, PSUL with eta = {ETA_3D}; the faster of two runs of each case, "
              f"wall time of the run loop (setup excluded) on 1 rank, per "
              f"particle-step; 2 ranks for the speed-up. Memory: peak RSS of the process, and "
              f"per particle the difference of peak RSS between h = {big} and h = {small} "
@@ -453,7 +544,7 @@ def performance(runner, quick, info):
               for name, value, goal, ok in targets]
     lines += ["", "| formulation | µs/particle-step | pair µs/particle-step | peak RSS MB | "
               "bytes/particle (marginal) |", "|---|---:|---:|---:|---:|"]
-    for label in [f[0] for f in FORMULATIONS] + ["MACHDYN hg10"]:
+    for label in [f[0] for f in PERFORMANCE_FORMS] + ["MACHDYN hg10"]:
         run = by[(label, big, 1)]
         c = cost(run, math.nan)
         lines.append(f"| {label} | {c['us_per_particle_step']:.3f} | "

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Table and figure of the 1-D bar runs: free-end displacement and velocity against the analytic
-solution, rms error of u_B/u_max and energy drift per resolution.
+solution, rms error of u_B/u_max and energy drift per resolution, with the default hourglass
+control (bar1d_N<n>.dat) and without it (bar1d_N<n>_hg0.dat).
 Usage: plot_bar1d.py <folder with bar1d_N*.dat>"""
 import glob
 import os
@@ -8,6 +9,9 @@ import re
 import sys
 
 import matplotlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
+import csph_metrics as metrics  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -18,23 +22,26 @@ UMAX = V0 * L / (4.0 * C)
 PERIOD = 4.0 * L / C
 
 folder = sys.argv[1]
-runs = {}
+runs, plain = {}, {}
 for path in glob.glob(os.path.join(folder, "bar1d_N*.dat")):
-    n = int(re.search(r"N(\d+)", os.path.basename(path)).group(1))
+    match = re.search(r"N(\d+)(_hg0)?\.dat$", os.path.basename(path))
     # columns: step, time, u_B, u_exact, v_B, v_exact, total energy
-    runs[n] = np.loadtxt(path, comments="#")
+    (plain if match.group(2) else runs)[int(match.group(1))] = np.loadtxt(path, comments="#")
 if not runs:
     sys.exit(f"no bar1d_N*.dat in {folder}")
 
-rows = ["| particles | rms(u_B - exact)/u_max | rms(v_B - exact)/v0 | energy drift (max abs(E - E0)/E0) |",
-        "|---:|---:|---:|---:|"]
+
+def measures(data):
+    return (metrics.rms_relative(data[:, 2], data[:, 3], UMAX),
+            metrics.rms_relative(data[:, 4], data[:, 5], V0), metrics.drift(data[:, 6]))
+
+
+rows = ["| particles | rms(u_B - exact)/u_max | rms(v_B - exact)/v0 | energy drift (max abs(E - E0)/E0) "
+        "| without hourglass control: rms u, drift |", "|---:|---:|---:|---:|---:|"]
 for n in sorted(runs):
-    data = runs[n]
-    rms = np.sqrt(np.mean(((data[:, 2] - data[:, 3]) / UMAX) ** 2))
-    energy = data[:, 6]
-    drift = np.max(np.abs(energy - energy[0])) / energy[0]
-    vel = np.sqrt(np.mean(((data[:, 4] - data[:, 5]) / V0) ** 2))
-    rows.append(f"| {n} | {rms:.4f} | {vel:.3f} | {drift:.2e} |")
+    rms, vel, drift = measures(runs[n])
+    other = f"{measures(plain[n])[0]:.4f}, {measures(plain[n])[2]:.2e}" if n in plain else ""
+    rows.append(f"| {n} | {rms:.4f} | {vel:.3f} | {drift:.2e} | {other} |")
 table = "\n".join(rows)
 print(table)
 with open(os.path.join(folder, "bar1d.md"), "w") as out:

@@ -10,18 +10,22 @@ import sys
 
 import matplotlib
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
+import csph_metrics as metrics  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-CASES = {"tl": "total Lagrangian", "ul3": "standard UL, update every 3",
-         "ul20": "standard UL, every 20", "sul3": "stabilised UL eta 1 (h lab), every 3",
-         "sul20": "stabilised UL eta 1 (h lab), every 20",
-         "sul6_half_dt": "stabilised UL eta 1 (h lab), every 6 at half the time step",
-         "sul9_third_dt": "stabilised UL eta 1 (h lab), every 9 at a third of the time step",
-         "sul3_local": "stabilised UL eta 1 (h local), every 3",
-         "sul20_local": "stabilised UL eta 1 (h local), every 20",
-         "sul3_eta0.3": "stabilised UL eta 0.3 (h lab), every 3"}
+CASES = {"tl0": "total Lagrangian, hourglass 0 (reference)",
+         "tl": "total Lagrangian, hourglass 0.25 (default)",
+         "ul3": "direct UL, update every 3 (default distortion)",
+         "ul3_d0": "direct UL, every stencil rebuilt every 3 steps",
+         "ul20_d0.05": "direct UL, update every 20, distortion 0.05",
+         "pul3": "paper's standard UL, every 3", "pul20": "paper's standard UL, every 20",
+         "psul3": "paper's stabilised UL eta 1 (h lab), every 3",
+         "psul20": "paper's stabilised UL eta 1 (h lab), every 20",
+         "psul3_local": "paper's stabilised UL eta 1 (h local), every 3"}
 folder = sys.argv[1]
 
 
@@ -42,18 +46,15 @@ def cost(name):
 
 
 runs = {name: load(name) for name in CASES}
-tl = runs["tl"]
+tl = runs["tl0"]
 scale = np.max(np.abs(tl[:, 2]))
-tl_cost = cost("tl")[0]
-rows = ["| formulation | rms(u_tip - u_tip TL) / max u_x TL | max abs u_y (m) | energy drift max abs(E-E0)/E0 | "
+tl_cost = cost("tl0")[0]
+rows = ["| formulation | rms(u_tip - u_tip TL) / max abs u_tip TL | max abs u_y (m) | energy drift max abs(E-E0)/E0 | "
         "indicator max / mean at end | updates | pair us per particle-step | cost / TL |",
         "|---|---:|---:|---:|---:|---:|---:|---:|"]
 for name, data in runs.items():
-    # the TL history interpolated to this run's times (time steps differ)
-    keep = data[:, 1] <= tl[-1, 1]
-    ref = np.column_stack([np.interp(data[keep, 1], tl[:, 1], tl[:, c]) for c in (2, 3, 4)])
-    error = np.sqrt(np.mean(np.sum((data[keep, 2:5] - ref) ** 2, axis=1))) / scale
-    drift = np.max(np.abs(data[:, 8] - data[0, 8])) / data[0, 8]
+    error = metrics.tip_error(data[:, 1], data[:, 2:5], tl[:, 1], tl[:, 2:5])
+    drift = metrics.drift(data[:, 8])
     per_step, updates = cost(name)
     failed = " (stopped at t = {:.2f} s: see its log)".format(data[-1, 1]) if updates < 0 else ""
     rows.append(f"| {CASES[name]}{failed} | {error:.3f} | {np.max(np.abs(data[:, 3])):.1e} | {drift:.2e} | "
@@ -62,18 +63,18 @@ for name, data in runs.items():
 table = "\n".join(rows)
 print(table)
 with open(os.path.join(folder, "formulations.md"), "w") as out:
-    out.write("# Bending cylinder, 1845 particles, 4.5 s: TL, standard UL and stabilised UL\n\n"
+    out.write("# Bending cylinder, 1845 particles, 4.5 s: TL and the updated Lagrangian forms\n\n"
               + table + "\n")
 
 fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
 for name, data in runs.items():
-    style = "k-" if name == "tl" else "-"
-    axes[0].plot(data[:, 1], data[:, 2], style, lw=1.5 if name == "tl" else 1, label=CASES[name])
+    style = "k-" if name == "tl0" else "-"
+    axes[0].plot(data[:, 1], data[:, 2], style, lw=1.5 if name == "tl0" else 1, label=CASES[name])
     axes[1].plot(data[:, 1], data[:, 8] / data[0, 8] - 1.0, style, lw=1, label=CASES[name])
     axes[2].semilogy(data[:, 1], data[:, 10], style, lw=1, label=CASES[name])
 axes[0].set_ylabel("tip u_x (m)")
 axes[1].set_ylabel("(E - E0) / E0")
-axes[2].set_ylabel("mean non-affine offset")
+axes[2].set_ylabel("mean hourglass indicator")
 axes[2].set_xlabel("t (s)")
 axes[0].legend(fontsize=7)
 axes[0].set_title("Bending cylinder, 1845 particles")
