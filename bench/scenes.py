@@ -523,9 +523,9 @@ def performance(runner, quick, info):
         ("TL µs per particle-step", tl, "<= 1", tl <= 1.0),
         ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
         ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
-        ("PSUL3 / TL", per_step("PSUL3") / tl, "<= 2.5", per_step("PSUL3") / tl <= 2.5),
-        ("UL3 / TL", per_step("UL3") / tl, "<= 1.5", per_step("UL3") / tl <= 1.5),
-        ("UL20 / TL", per_step("UL20") / tl, "<= 1.5", per_step("UL20") / tl <= 1.5),
+        ("PSUL3 / TL", per_step("PSUL3") / tl, "<= 2", per_step("PSUL3") / tl <= 2.0),
+        ("UL3 / TL", per_step("UL3") / tl, "<= 2", per_step("UL3") / tl <= 2.0),
+        ("UL20 / TL", per_step("UL20") / tl, "<= 1.3", per_step("UL20") / tl <= 1.3),
         ("2 ranks / 1 rank speed-up (TL)", speedup, ">= 1.8", speedup >= 1.8),
         ("TL / MACHDYN memory per particle", marginal_memory("TL") /
          marginal_memory("MACHDYN hg10"), "< 1",

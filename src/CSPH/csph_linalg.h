@@ -63,6 +63,15 @@ inline double largest_log_stretch(const Mat3 &A)
       std::max(std::abs(std::log(squares.minCoeff())), std::abs(std::log(squares.maxCoeff())));
 }
 
+// whether max_i |ln lambda_i| of A exceeds `limit` (> 0); the eigenvalues lambda_i^2 of C = A^T A
+// lie within |C - I| (Frobenius) of 1, so a small |C - I| decides without solving for them
+inline bool log_stretch_exceeds(const Mat3 &A, double limit)
+{
+  const Mat3 C = A.transpose() * A;
+  if ((C - Mat3::Identity()).norm() < 1.0 - std::exp(-2.0 * limit)) return false;
+  return largest_log_stretch(A) > limit;
+}
+
 }    // namespace CSPH
 
 #endif

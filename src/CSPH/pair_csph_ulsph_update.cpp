@@ -134,7 +134,7 @@ int PairCSPHULSPH::mark_distorted()
     rebuild[j] = 0;
     if (partners->count(j) == 0) continue;
     const Mat3 A = ConstMapRow(defgrad[j]) * ConstMapRow(partners->values(j) + at);
-    if (distortion == 0.0 || CSPH::largest_log_stretch(A) > distortion) {
+    if (distortion == 0.0 || CSPH::log_stretch_exceeds(A, distortion)) {
       rebuild[j] = 1;
       count++;
     }

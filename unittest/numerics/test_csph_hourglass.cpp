@@ -210,3 +210,23 @@ TEST(HourglassLattice, WeakestModeEnergyIsDimensionIndependent)
     EXPECT_NEAR(direct_energy(f, coefficient, d, F), expected, 1.0e-10 * expected) << dim << "-D";
   }
 }
+
+// the stretch measure of the direct updated Lagrangian form: max |ln lambda| of A, and the
+// quick decision that skips the eigenvalues when A is close to a rotation
+TEST(LogStretch, PrincipalStretchesOfRotatedStretches)
+{
+  std::mt19937 gen(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const double a = std::exp(std::uniform_real_distribution<>(-1.0, 1.0)(gen));
+    const double b = std::exp(std::uniform_real_distribution<>(-0.3, 0.3)(gen));
+    const Mat3 R = random_rotation(gen), Q = random_rotation(gen);
+    const Mat3 A = R * Vec3(a, b, 1.0).asDiagonal() * Q.transpose();
+    const double expected = std::max(std::abs(std::log(a)), std::abs(std::log(b)));
+    EXPECT_NEAR(CSPH::largest_log_stretch(A), expected, 1.0e-12);
+    for (const double limit : {0.05, 0.2, std::log(2.0)})
+      if (std::abs(expected - limit) > 1.0e-9)
+        EXPECT_EQ(CSPH::log_stretch_exceeds(A, limit), expected > limit)
+            << "stretches " << a << ", " << b << ", limit " << limit;
+  }
+  EXPECT_EQ(CSPH::largest_log_stretch(Mat3::Identity()), 0.0);
+}
