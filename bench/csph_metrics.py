@@ -7,10 +7,16 @@ import numpy as np
 
 
 def read_series(path):
-    """rows of a fix ave/time file (comment lines skipped) as a 2-D array"""
-    rows = [list(map(float, line.split())) for line in open(path)
-            if line.strip() and not line.startswith("#")]
-    return np.array(rows) if rows else np.zeros((0, 0))
+    """the columns of a fix ave/time file by the names of its header (v_t, c_mode_ave, ...),
+    as a dict of arrays"""
+    names, rows = [], []
+    for line in open(path):
+        if line.startswith("#"):
+            names = line[1:].split()
+        elif line.strip():
+            rows.append(list(map(float, line.split())))
+    table = np.array(rows) if rows else np.zeros((0, len(names)))
+    return {name: table[:, c] for c, name in enumerate(names)}
 
 
 def drift(energy):

@@ -285,21 +285,23 @@ def cylinder_cases(runner, quick):
     """update every step at small amplitude, perturbed particles, nu = 0.499, a coarse body,
     and the paper's amplitude over 4.5 s with updates every 3 steps"""
     cases, runs = [], []
+    # the paper's eta form runs 4 shorter steps (fix csph/dt, eta 1): 4 s of it is enough
     duration = 4.0 if quick else 11.6
     every_ref = cylinder_run(runner, "TL0", 0.081, 0.188, duration, pair="csph/tlsph hourglass 0",
                              tag="_update1")
-    every = [cylinder_run(runner, label, 0.081, 0.188, duration, pair=pair, tag="_update1")
-             for label, pair in (("UL1 d0", "csph/ulsph update 1 distortion 0"),
-                                 ("PSUL1", f"csph/ulsph update 1 gradient incremental eta "
-                                           f"{ETA_3D}"))]
+    every = [cylinder_run(runner, "UL1 d0", 0.081, 0.188, duration,
+                          pair="csph/ulsph update 1 distortion 0", tag="_update1"),
+             cylinder_run(runner, "PSUL1", 0.081, 0.188, 4.0,
+                          pair=f"csph/ulsph update 1 gradient incremental eta {ETA_3D}",
+                          tag="_update1")]
     runs += [every_ref] + every
 
     def every_step(run):
         error, energy, mode = cylinder_measure(run, every_ref)
         return standard_checks(run, energy, mode) + [("tip error vs TL0", error, 0.1,
                                                       error <= 0.1)]
-    cases += [(f"cylinder 0.188 m/s, update every step, {duration} s", r, every_step)
-              for r in every]
+    cases += [(f"cylinder 0.188 m/s, update every step, {duration if r is every[0] else 4.0} s",
+               r, every_step) for r in every]
 
     fine = 0.0648 if quick else 0.0405
     reference = cylinder_run(runner, "TL0", fine, 0.188, 2.0, pair="csph/tlsph hourglass 0",
@@ -365,9 +367,11 @@ def plate_cases(quick):
               ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")]
     runs = []
     for label, pair in styles:
+        # the paper's eta form fails within one period, at a 4 times shorter step
+        length = 1 if label.startswith("PSUL") else periods
         run = Run(f"plate_{label.replace(' ', '_')}",
                   ["-in", example("plate2d", "in.plate2d"), "-var", "pair", pair, "-var",
-                   "periods", str(periods), "-var", "out", f"plate_{label.replace(' ', '_')}"])
+                   "periods", str(length), "-var", "out", f"plate_{label.replace(' ', '_')}"])
         run.series_file = f"{run.name}.tip.dat"
         run.label = label
         runs.append(run)
@@ -385,7 +389,8 @@ def plate_cases(quick):
         return standard_checks(run, energy) + [
             ("period vs TL0", change, 0.02, change <= 0.02),
             ("1 - last/first amplitude", 1.0 - ratio, 0.03, ratio > 0.97)]
-    return runs, [(f"plate dx = H/10, {periods} periods", r, oscillates) for r in runs[1:]]
+    return runs, [(f"plate dx = H/10, {1 if r.label.startswith('PSUL') else periods} periods", r,
+                   oscillates) for r in runs[1:]]
 
 
 def column_cases(runner, quick):

@@ -9,18 +9,16 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench"))
 import csph_metrics as metrics    # noqa: E402
 
-# columns of <out>.tip.dat
-T, UY, ETOTAL, MODE_MAX, MODE_AVE = 1, 3, 6, 7, 8
 THEORY = 0.254060634858425    # s, thin-plate period printed by in.plate2d
 
 
 def summary(path):
-    rows = metrics.read_series(path)
-    t, uy = rows[:, T], rows[:, UY]
+    series = metrics.read_series(path)
+    t, uy = series["v_t"], series["v_uy"]
     return dict(period=metrics.period(t, uy), ratio=metrics.amplitude_ratio(t, uy),
-                first=metrics.amplitudes(t, uy)[0], drift=metrics.drift(rows[:, ETOTAL]),
-                mode_ave=float(rows[:, MODE_AVE].max()), mode_max=float(rows[:, MODE_MAX].max()),
-                end=float(t[-1]), t=t, uy=uy)
+                first=metrics.amplitudes(t, uy)[0], drift=metrics.drift(series["v_etotal"]),
+                mode_ave=float(series["c_mode_ave"].max()),
+                mode_max=float(series["c_mode_max"].max()), end=float(t[-1]), t=t, uy=uy)
 
 
 def main():

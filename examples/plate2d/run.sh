@@ -16,10 +16,11 @@ cases=("tl0:csph/tlsph hourglass 0" "tl:csph/tlsph" "ul1:csph/ulsph update 1"
        "ul20_d0.05:csph/ulsph update 20 distortion 0.05"
        "ul20_d0:csph/ulsph update 20 distortion 0"
        "paper_sul3:csph/ulsph update 3 gradient incremental eta 1.0")
-run() {
-  local name=plate_${1%%:*}
-  "$lmp" -in "$here/in.plate2d" -var pair "${1#*:}" -var out "$name" -log "log.$name" \
-    -screen none -nocite || echo "${1%%:*}: stopped (see out/log.$name)"
+run() {    # the paper's form fails within a period, at a 4 times shorter step: one period
+  local name=plate_${1%%:*} periods=5
+  [[ $name == plate_paper* ]] && periods=1
+  "$lmp" -in "$here/in.plate2d" -var pair "${1#*:}" -var out "$name" -var periods $periods \
+    -log "log.$name" -screen none -nocite || echo "${1%%:*}: stopped (see out/log.$name)"
 }
 for ((i = 0; i < ${#cases[@]}; i += 2)); do
   run "${cases[i]}" &

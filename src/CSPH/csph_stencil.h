@@ -40,16 +40,29 @@ struct CSPHLayout {
   bool hourglass = false;    // per partner c w_k, per particle c M (csph_hourglass.h)
   bool eta = false;          // per partner the paper's stabilised weights w_k (3) and s_k (1)
   bool history = false;      // per particle F_r (incremental gradient, F = f F_r)
-  bool metric = false;       // per particle the metric of the last reference update
+  // per particle the inverse metric of its last rebuild and the deformation gradient of the
+  // last force evaluation (direct form: they migrate and restart with the particle)
+  bool metric = false;
 
   int per_partner() const { return 3 + int(hourglass) + 4 * int(eta); }
-  int per_atom() const { return 9 * (int(hourglass) + int(history) + int(metric)); }
+  int per_atom() const { return 9 * (int(hourglass) + int(history) + 2 * int(metric)); }
   static constexpr int GRADIENT = 0;
   int hourglass_weight() const { return 3; }
   int eta_weights() const { return 3 + int(hourglass); }
   static constexpr int SCALED_MOMENT = 0;
   int history_values() const { return 9 * int(hourglass); }
   int metric_values() const { return 9 * (int(hourglass) + int(history)); }
+  int last_gradient_values() const { return metric_values() + 9; }
+};
+
+// The partners of one owned atom: local indices (closest image) and their weights
+struct CSPHStencilRow {
+  int n;
+  const int *index;
+  const double *weights;    // n groups of `stride` weights, see CSPHLayout
+  int stride;
+  const double *gradient(int k) const { return weights + stride * k; }
+  double weight(int k, int at) const { return weights[stride * k + at]; }
 };
 
 // What a pair style tells the stencil about its particles
@@ -69,14 +82,7 @@ class CSPHStencilClient {
 class CSPHStencil : protected Pointers {
  public:
   // the partners of owned atom j: local indices (closest image) and weights
-  struct Row {
-    int n;
-    const int *index;
-    const double *weights;    // n groups of `stride` weights, see CSPHLayout
-    int stride;
-    const double *gradient(int k) const { return weights + stride * k; }
-    double weight(int k, int at) const { return weights[stride * k + at]; }
-  };
+  using Row = CSPHStencilRow;
 
   // the configuration in which a build finds partners and weights
   struct Source {

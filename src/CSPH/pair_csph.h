@@ -108,7 +108,9 @@ class PairCSPH : public Pair {
   void allocate();
   void parse_active(const std::string &, int, bool[3]);
   std::vector<double> offset_scratch;    // partner offsets of the particle in the pass
-  void scatter(int j, const double *stress, int weights_at, bool bonds, const double *offsets);
+  template <bool BONDS>
+  void scatter(int j, const struct CSPHStencilRow &, const double *stress, int weights_at,
+               const double *offsets);
 };
 
 }    // namespace LAMMPS_NS

@@ -40,32 +40,22 @@ using MapRow = Eigen::Map<CSPH::RowMajor3>;
 using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
 
 /* ----------------------------------------------------------------------
-   deformation since the last reference update: |f - I| for the incremental
-   gradient, |F m^-1 - I| with the inverse metric m^-1 of the update else
-------------------------------------------------------------------------- */
-
-static double increment(const CSPHStencil &stencil, int j, const Mat3 &f, const Mat3 &F)
-{
-  const CSPHLayout &rows = stencil.layout();
-  if (rows.history) return (f - Mat3::Identity()).norm();
-  return (F * ConstMapRow(stencil.values(j) + rows.metric_values()) - Mat3::Identity()).norm();
-}
-
-/* ----------------------------------------------------------------------
    f_j = sum_k d_k (x) g_jk with d_k = x_k - x_j in the active directions and
-   the identity in held ones; the d_k are kept in `offsets` (3 x n)
+   the identity in held ones; with KEEP the d_k are kept in `offsets` (3 per
+   partner) for the scatter
 ------------------------------------------------------------------------- */
 
+template <bool KEEP>
 static Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
-                        const CSPH::ActiveDims &active, double *offset_values)
+                        const CSPH::ActiveDims &active, double *offsets)
 {
-  Eigen::Map<Eigen::Matrix3Xd> offsets(offset_values, 3, row.n);
   const Vec3 moving = active.project(Vec3::Ones());
   const Vec3 xj = Vec3::Map(x[j]);
   Mat3 f = active.held_identity();
   for (int k = 0; k < row.n; k++) {
-    offsets.col(k) = (Vec3::Map(x[row.index[k]]) - xj).cwiseProduct(moving);
-    f.noalias() += offsets.col(k) * Vec3::Map(row.gradient(k) + weights_at).transpose();
+    const Vec3 offset = (Vec3::Map(x[row.index[k]]) - xj).cwiseProduct(moving);
+    if (KEEP) Vec3::Map(offsets + 3 * k) = offset;
+    f.noalias() += offset * Vec3::Map(row.gradient(k) + weights_at).transpose();
   }
   return f;
 }
@@ -88,9 +78,8 @@ void PairCSPH::current_gradient(int j, double *f_rows)
 {
   const CSPHLayout &rows = partners->layout();
   const CSPHStencil::Row row = partners->row(j);
-  offset_scratch.resize(3 * row.n);
-  Mat3 f = gradient_of(row, atom->x, j, rows.eta ? rows.eta_weights() : CSPHLayout::GRADIENT,
-                       *active, offset_scratch.data());
+  Mat3 f = gradient_of<false>(row, atom->x, j, rows.eta ? rows.eta_weights() : CSPHLayout::GRADIENT,
+                              *active, nullptr);
   if (rows.eta) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
   MapRow{f_rows} = f;
 }
@@ -113,12 +102,14 @@ template <bool HISTORY, bool ETA, bool HOURGLASS> void PairCSPH::force_pass(int 
   for (int j = 0; j < atom->nlocal; j++) {
     const CSPHStencil::Row row = partners->row(j);
     if (row.n == 0) continue;
-    offset_scratch.resize(3 * row.n);
-    Mat3 f = gradient_of(row, atom->x, j, grad_at, *active, offset_scratch.data());
+    if (HOURGLASS) offset_scratch.resize(3 * row.n);
+    Mat3 f = gradient_of<HOURGLASS>(row, atom->x, j, grad_at, *active, offset_scratch.data());
     if (ETA) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
     const double *values = partners->values(j);
     const Mat3 F = HISTORY ? Mat3(f * ConstMapRow(values + rows.history_values())) : f;
-    if (track_increment) max_increment = std::max(max_increment, increment(*partners, j, f, F));
+    // deformation since the last reference update, for adaptive updates
+    if (HISTORY && track_increment)
+      max_increment = std::max(max_increment, (f - Mat3::Identity()).norm());
     const double J = F.determinant();
     if (!(J > 0.0))
       error->one(FLERR,
@@ -126,6 +117,7 @@ template <bool HISTORY, bool ETA, bool HOURGLASS> void PairCSPH::force_pass(int 
                  "time step or the loading",
                  command(), atom->tag[j], J, update->ntimestep);
     MapRow{defgrad[j]} = F;
+    if (rows.metric) MapRow(partners->values(j) + rows.last_gradient_values()) = F;
     atom->rho[j] = atom->rmass[j] / (J * vfrac[j]);
 
     const CSPH::Material &law = materials[type[j]];
@@ -143,7 +135,7 @@ template <bool HISTORY, bool ETA, bool HOURGLASS> void PairCSPH::force_pass(int 
     if (eflag_global) eng_vdwl += energy;
     if (eflag_atom) eatom[j] += energy;
     if (ETA) eta_unit->accumulate(j, row, rows.eta_weights(), stress);
-    scatter(j, stress.data(), grad_at, HOURGLASS, offset_scratch.data());
+    scatter<HOURGLASS>(j, row, stress.data(), grad_at, offset_scratch.data());
   }
 }
 
@@ -158,20 +150,21 @@ template void PairCSPH::force_pass<true, true, false>(int);
    weights g_k at `weights_at` (S column-major); -p_k on partner k, +p_k on j
 ------------------------------------------------------------------------- */
 
-void PairCSPH::scatter(int j, const double *stress_values, int weights_at, bool bonds,
-                       const double *offset_values)
+template <bool BONDS>
+void PairCSPH::scatter(int j, const CSPHStencil::Row &row, const double *stress_values,
+                       int weights_at, const double *offsets)
 {
   double **x = atom->x;
   double **f = atom->f;
   const int nlocal = atom->nlocal;
   const bool tally_virial = vflag_global || vflag_atom;
-  const CSPHStencil::Row row = partners->row(j);
   const int bond_at = partners->layout().hourglass_weight();
-  const Eigen::Map<const Mat3> stress(stress_values);
+  // a copy, so that the writes to f cannot make the compiler reload it
+  const Mat3 stress = Eigen::Map<const Mat3>(stress_values);
   for (int k = 0; k < row.n; k++) {
     const int m = row.index[k];
     Vec3 force = stress * Vec3::Map(row.gradient(k) + weights_at);
-    if (bonds) force += row.weight(k, bond_at) * Vec3::Map(offset_values + 3 * k);
+    if (BONDS) force += row.weight(k, bond_at) * Vec3::Map(offsets + 3 * k);
     for (int d = 0; d < 3; d++) {
       f[m][d] -= force[d];
       f[j][d] += force[d];
@@ -193,6 +186,6 @@ void PairCSPH::stabilisation_force_pass(double eta)
   for (int l = 0; l < atom->nlocal; l++) {
     if (partners->count(l) == 0) continue;
     const Mat3 sum = -eta * ConstMapRow(eta_unit->sum(l));
-    scatter(l, sum.data(), CSPHLayout::GRADIENT, false, nullptr);
+    scatter<false>(l, partners->row(l), sum.data(), CSPHLayout::GRADIENT, nullptr);
   }
 }

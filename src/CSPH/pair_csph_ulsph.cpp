@@ -201,14 +201,15 @@ void PairCSPHULSPH::eta_weights(int j, const CSPHBuiltRow &built, double *row)
 }
 
 /* ----------------------------------------------------------------------
-   updates rarer than a typical reneighboring (every 10 steps or so) build
-   their list of candidates only when they need it; a support scaled with J
-   may outgrow any list, so that case bins the atoms instead
+   the direct form rebuilds rarely (only distorted stencils), and updates
+   rarer than a typical reneighboring (every 10 steps or so) also need their
+   candidates seldom: both build their list only when they rebuild; a support
+   scaled with J may outgrow any list, so that case bins the atoms instead
 ------------------------------------------------------------------------- */
 
 bool PairCSPHULSPH::occasional_list() const
 {
-  return update_every == 0 || update_every >= 10;
+  return !incremental || update_every == 0 || update_every >= 10;
 }
 
 /* ---------------------------------------------------------------------- */

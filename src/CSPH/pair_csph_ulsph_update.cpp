@@ -90,13 +90,18 @@ void PairCSPHULSPH::update_incremental()
    the direct update: the rows of the particles whose stencil has strained
    past `distortion` since their last rebuild are rebuilt among the current
    neighbours, with kernel distances |m X_jk| in the smoothed metric m of
-   their current deformation and F still fitted to the initial offsets X_jk
+   their deformation and F still fitted to the initial offsets X_jk
 ------------------------------------------------------------------------- */
 
 void PairCSPHULSPH::update_direct()
 {
+  // the deformation gradients of the last force evaluation, one step old, stored with the
+  // particles (so the same on any number of processes and in a run continued from a restart
+  // file, whose setup evaluates them at the positions of that step)
+  const int last = partners->layout().last_gradient_values();
   for (int j = 0; j < atom->nlocal; j++)
-    if (partners->count(j) > 0) current_gradient(j, defgrad[j]);
+    if (partners->count(j) > 0)
+      for (int c = 0; c < 9; c++) defgrad[j][c] = partners->values(j)[last + c];
   const int mine = mark_distorted();
   bigint local = mine, total = 0;
   MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
