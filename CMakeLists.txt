@@ -63,6 +63,7 @@ file(WRITE "${_pkgs_dir}/lmpinstalledpkgs.h.csph" "${_pkgs}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_pkgs_dir}/lmpinstalledpkgs.h.csph"
                 "${_pkgs_dir}/lmpinstalledpkgs.h")
 
+add_subdirectory(tools/dispersion csph-dispersion)
 if(CSPH_ENABLE_TESTING)
   add_subdirectory(unittest csph-unittest)
 endif()

@@ -55,6 +55,11 @@ csph_add_test(CSPH:mpi:partner_beyond_ghost_cutoff ${CSPH_PYTHON}
 csph_add_test(CSPH:mpi:hybrid_wall_contact ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_hybrid.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.hybrid)
+if(TARGET csph_modes)
+  csph_add_test(CSPH:example:bar1d_stability_limit ${CSPH_PYTHON}
+                ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_stability_limit.py $<TARGET_FILE:csph_modes>
+                $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/bar1d)
+endif()
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
@@ -68,4 +73,7 @@ endforeach()
 if(TARGET test_csph_kernel)
   add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
                    test_csph_hessian test_csph_hourglass)
+endif()
+if(TARGET test_csph_dispersion)
+  add_dependencies(csph-tests csph_dispersion csph_modes test_csph_dispersion)
 endif()

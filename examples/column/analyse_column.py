@@ -32,7 +32,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     dumps = sorted(glob.glob(os.path.join(folder, "column_*_h0.1.dump")))[:3]
-    fig = plt.figure(figsize=(13, 6))
+    fig = plt.figure(figsize=(13, 7))
     grid = fig.add_gridspec(1, 1 + len(dumps), width_ratios=[2.2] + [1] * len(dumps))
     history = fig.add_subplot(grid[0, 0])
     for name in names:
@@ -41,6 +41,7 @@ def main():
                      f"{series['c_mode_max'].max():.3f} | {metrics.drift(series['v_etotal']):.2e} |")
         history.semilogy(series["v_t"], series["c_mode_ave"], label=name[7:])
     history.axhline(0.05, color="k", ls=":", lw=0.8)
+    history.set_ylim(1.0e-4, 30.0)
     history.set_xlabel("t (s)")
     history.set_ylabel("mean zero-energy-mode indicator (hourglass)")
     history.legend(fontsize=7)
@@ -48,13 +49,15 @@ def main():
     for i, path in enumerate(dumps):
         ax = fig.add_subplot(grid[0, i + 1], projection="3d")
         x, y, z, mode = (list(c) for c in zip(*last_frame(path)))
-        points = ax.scatter(x, y, z, c=mode, s=3, cmap="viridis", vmin=0.0, vmax=0.1)
+        points = ax.scatter(x, y, z, c=mode, s=4, cmap="viridis", vmin=0.0, vmax=0.1)
         ax.set_title(os.path.basename(path)[7:-5], fontsize=9)
         ax.set_box_aspect((1, 1, 4))
         ax.view_init(elev=15, azim=30)
         ax.set_axis_off()
     if points is not None:
-        fig.colorbar(points, ax=fig.axes[1:], shrink=0.6, label="hourglass indicator at 0.5 s")
+        fig.subplots_adjust(left=0.06, right=0.9, wspace=0.0)
+        fig.colorbar(points, cax=fig.add_axes([0.92, 0.25, 0.012, 0.5]),
+                     label="hourglass indicator at 0.5 s")
     fig.savefig(os.path.join(folder, "column.png"), dpi=110)
     open(os.path.join(folder, "column.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -22,6 +22,7 @@
 #include "csph_material.h"
 #include "csph_material_reader.h"
 #include "csph_stencil.h"
+#include "csph_time_step.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
@@ -41,10 +42,6 @@ static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
 // mode (wave vector pi/spacing along an axis) then oscillates at c_G/spacing, the top of the
 // unstabilised 1-D branch c sin(k spacing)/spacing (doc/src/pair_csph_tlsph.rst)
 static constexpr double DEFAULT_HOURGLASS = 0.25;
-// max over the Brillouin zone of the hourglass energy's symbol, n sum_k w_k |r_k|^2 / tr M, on
-// the lattices with support twice the spacing: 4 (line), 5.39 (square), 5.33 (hexagonal),
-// 5.93 (simple cubic), 5.91 (fcc); by active directions
-static constexpr double HOURGLASS_SYMBOL_MAX[4] = {0.0, 4.0, 5.4, 6.0};
 
 namespace {
 // what the stencil needs to know of the pair style's particles
@@ -377,16 +374,12 @@ void PairCSPH::setup()
 }
 
 /* ----------------------------------------------------------------------
-   the modulus of the fastest wave: P-wave, or the hourglass energy's
-   stiffest mode (sum bound: omega^2 <= omega_TL^2 + symbol max alpha G/rho,
-   hence the maximum of the two moduli is within sqrt(2) of the frequency)
+   the modulus of the fastest wave, the hourglass energy's included
 ------------------------------------------------------------------------- */
 
 double PairCSPH::stiffest_modulus(int type) const
 {
-  const CSPH::Material &law = materials[type];
-  return std::max(law.wave_modulus(),
-                  HOURGLASS_SYMBOL_MAX[active->count()] * hourglass * law.hourglass_modulus());
+  return CSPH::stiffest_modulus(materials[type], hourglass, active->count());
 }
 
 /* ---------------------------------------------------------------------- */

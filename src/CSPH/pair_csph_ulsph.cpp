@@ -22,6 +22,7 @@
 #include "csph_eta_stabilisation.h"
 #include "csph_material.h"
 #include "csph_stencil.h"
+#include "csph_time_step.h"
 #include "error.h"
 #include "fix_csph_partners.h"
 #include "memory.h"
@@ -164,16 +165,13 @@ CSPHLayout PairCSPHULSPH::layout() const
 }
 
 /* ----------------------------------------------------------------------
-   the paper's stabilisation raises the zig-zag frequency to 4 eta c /
-   spacing (1-D, exact): its modulus is (4 eta)^2 that of the P-wave
+   with the paper's stabilisation, its zig-zag stiffness
 ------------------------------------------------------------------------- */
 
 double PairCSPHULSPH::stiffest_modulus(int type) const
 {
   const double eta = incremental ? eta_form->eta : 0.0;
-  const double factor = std::max(1.0, 4.0 * eta);
-  return std::max(PairCSPH::stiffest_modulus(type),
-                  factor * factor * material(type).wave_modulus());
+  return std::max(PairCSPH::stiffest_modulus(type), CSPH::stabilised_modulus(material(type), eta));
 }
 
 /* ----------------------------------------------------------------------

@@ -35,3 +35,11 @@ foreach(_name kernel correction hessian material hourglass)
   add_test(NAME CSPH:numerics:${_name} COMMAND ${_target})
   set_tests_properties(CSPH:numerics:${_name} PROPERTIES LABELS csph)
 endforeach()
+
+# the dispersion analysis of tools/dispersion, where FFTW was found
+if(TARGET csph_dispersion_numerics)
+  add_executable(test_csph_dispersion test_csph_dispersion.cpp)
+  target_link_libraries(test_csph_dispersion PRIVATE ${_csph_gtest_main} csph_dispersion_numerics)
+  add_test(NAME CSPH:numerics:dispersion COMMAND test_csph_dispersion)
+  set_tests_properties(CSPH:numerics:dispersion PROPERTIES LABELS csph)
+endif()
