@@ -19,10 +19,10 @@ using namespace CSPH::Dispersion;
 namespace {
 
 const char *USAGE =
-    "usage: csph_dispersion [--lattice line|square|hexagonal|cubic|fcc|all] [--kernel "
-    "cubic|wendland]\n"
+    "usage: csph_dispersion [--lattice NAME[,NAME...]|all] [--kernel cubic|wendland]\n"
     "         [--support R] [--nu NU] [--hourglass ALPHA[,ALPHA...]] [--eta ETA] [--hscale S]\n"
     "         [--stretch S | --rotate DEGREES] [--grid N] [--csv DIR]\n"
+    "Lattices: line, square, hexagonal, cubic, fcc (default: all).\n"
     "Prints, per lattice: for TL without hourglass energy (also the standard UL at an\n"
     "update), TL with it (one row per alpha) and the paper's eta form (--eta 0: none), the\n"
     "largest frequency, the weakest mode away from k = 0, the critical Courant number of fix\n"
@@ -66,7 +66,10 @@ Options parse(int argc, char **argv)
     if (i + 1 >= argc) fail(key + " needs a value");
     const char *value = argv[++i];
     if (key == "--lattice") {
-      if (std::string(value) != "all") opt.lattices = {value};
+      if (std::string(value) == "all") continue;
+      opt.lattices.clear();
+      std::istringstream list(value);
+      for (std::string item; std::getline(list, item, ',');) opt.lattices.push_back(item);
     } else if (key == "--kernel") {
       const std::string name = value;
       if (name != "cubic" && name != "wendland") fail("--kernel: cubic or wendland, got " + name);
@@ -88,6 +91,13 @@ Options parse(int argc, char **argv)
       if (found == numbers.end()) fail("unknown option " + key);
       *found->second = key == "--rotate" ? std::strtod(value, nullptr)
                                          : positive_number(key, value);
+    }
+  }
+  for (const std::string &name : opt.lattices) {
+    try {
+      lattice_by_name(name);
+    } catch (const std::exception &e) {
+      fail(e.what());
     }
   }
   if (!(opt.nu >= 0.0 && opt.nu < 0.5)) fail("--nu must lie in [0, 0.5)");
@@ -175,12 +185,14 @@ Analysis analysis(const Options &opt, const Lattice &lat, const Form &form)
 struct ZoneSummary {
   double omega_max = 0.0, weakest = HUGE_VAL, symbol_max = 0.0, mechanism = HUGE_VAL;
   Vec3 weakest_at = Vec3::Zero();
+  std::vector<double> branch_min;
   bool unstable = false;
 };
 
 ZoneSummary summarise_zone(const Analysis &a, int grid)
 {
   ZoneSummary s;
+  s.branch_min.assign(a.dim, HUGE_VAL);
   const double trace = a.stencil.moment.trace();
   for (const ZonePoint &point : zone_symbols(a.stencil, a.setup, grid)) {
     const std::vector<double> omega = a.omega(point.symbol);
@@ -191,7 +203,9 @@ ZoneSummary summarise_zone(const Analysis &a, int grid)
     double far = 0.0;
     for (int d = 0; d < a.dim; d++)
       far = std::max(far, std::abs(point.reduced[d] - std::round(point.reduced[d])));
-    if (far >= 0.25 && omega.front() < s.weakest) {
+    if (far < 0.25) continue;
+    for (int b = 0; b < a.dim; b++) s.branch_min[b] = std::min(s.branch_min[b], omega[b]);
+    if (omega.front() < s.weakest) {
       s.weakest = omega.front();
       s.weakest_at = point.reduced;
     }
@@ -201,13 +215,21 @@ ZoneSummary summarise_zone(const Analysis &a, int grid)
 
 // the number of particles per wavelength below which the largest phase-speed error along
 // `direction` exceeds `tolerance` (bisection on |k| from the zone's edge inwards)
+// omega_h / omega - 1 per branch (ascending) for a wave of `ppw` particles per wavelength
+std::vector<double> phase_errors(const Analysis &a, const Vec3 &direction, double ppw)
+{
+  const Vec3 k = (2.0 * M_PI / ppw) * direction.normalized();
+  const std::vector<double> h = a.omega_at(k), exact = a.continuum_at(k);
+  std::vector<double> errors(a.dim);
+  for (int b = 0; b < a.dim; b++) errors[b] = h[b] / exact[b] - 1.0;
+  return errors;
+}
+
 double resolution_for(const Analysis &a, const Vec3 &direction, double tolerance)
 {
   auto error = [&](double ppw) {
-    const Vec3 k = (2.0 * M_PI / ppw) * direction.normalized();
-    const std::vector<double> h = a.omega_at(k), exact = a.continuum_at(k);
     double worst = 0.0;
-    for (int b = 0; b < a.dim; b++) worst = std::max(worst, std::abs(h[b] / exact[b] - 1.0));
+    for (double e : phase_errors(a, direction, ppw)) worst = std::max(worst, std::abs(e));
     return worst;
   };
   double coarse = 2.0, fine = 1000.0;
@@ -217,6 +239,17 @@ double resolution_for(const Analysis &a, const Vec3 &direction, double tolerance
     (error(mid) > tolerance ? coarse : fine) = mid;
   }
   return fine;
+}
+
+std::string joined(const std::vector<double> &values, const char *format)
+{
+  std::string text;
+  char buffer[32];
+  for (size_t i = 0; i < values.size(); i++) {
+    std::snprintf(buffer, sizeof(buffer), format, values[i]);
+    text += (i ? " / " : "") + std::string(buffer);
+  }
+  return text;
 }
 
 std::string reduced_text(const Vec3 &f, int dim)
@@ -240,12 +273,25 @@ void print_form(const Options &opt, const Lattice &lat, const Form &form)
   // velocity Verlet is stable for omega dt < 2; fix csph/dt takes dt = C spacing / sqrt(rule)
   const double critical = 2.0 * std::sqrt(rule) / zone.omega_max;
   const Vec3 axis = Vec3::Unit(0), diagonal = Vec3(1.0, lat.dim > 1, lat.dim > 2);
-  std::printf("| %s | %s | %zu | %.4f | %.4f | %.4f at %s | %.3f | %.3f | %.1f | %.1f |%s\n",
+  std::printf("| %s | %s | %zu | %.4f | %.4f | %s (lowest at %s) | %.3f | %.3f | %.1f | %.1f |%s\n",
               lat.name.c_str(), form.name.c_str(), a.stencil.sites.size() - 1, zone.omega_max,
-              zone.mechanism, zone.weakest, reduced_text(zone.weakest_at, lat.dim).c_str(),
-              zone.symbol_max, critical, resolution_for(a, axis, 0.01),
-              resolution_for(a, diagonal, 0.01),
+              zone.mechanism, joined(zone.branch_min, "%.4f").c_str(),
+              reduced_text(zone.weakest_at, lat.dim).c_str(), zone.symbol_max, critical,
+              resolution_for(a, axis, 0.01), resolution_for(a, diagonal, 0.01),
               zone.unstable ? " UNSTABLE (negative stiffness)" : "");
+}
+
+// phase-speed errors per branch, in %, along an axis at 4, 8 and 16 particles per wavelength
+void print_phase_errors(const Options &opt, const Lattice &lat, const Form &form)
+{
+  const Analysis a = analysis(opt, lat, form);
+  std::printf("| %s | %s", lat.name.c_str(), form.name.c_str());
+  for (double ppw : {4.0, 8.0, 16.0}) {
+    std::vector<double> percent = phase_errors(a, Vec3::Unit(0), ppw);
+    for (double &e : percent) e *= 100.0;
+    std::printf(" | %s", joined(percent, "%+.2f").c_str());
+  }
+  std::printf(" |\n");
 }
 
 // omega(k) along the usual path of the zone, for plotting (tools/dispersion/plot_dispersion.py)
@@ -311,8 +357,9 @@ int main(int argc, char **argv)
               opt.kernel == KernelType::CUBIC_SPLINE ? "cubic" : "wendland", opt.support, opt.nu,
               opt.stretch, opt.rotate);
   std::printf(
-      "| lattice | form | partners | omega_max | weakest mechanism of TL0 | weakest mode, "
-      "reduced k >= 1/4 from 0 | max n S/trM | critical Courant of fix csph/dt | ppw for 1 %% "
+      "| lattice | form | partners | omega_max | weakest mechanism of TL0 | minimum of each "
+      "branch, reduced k >= 1/4 from 0 | max n S/trM | critical Courant of fix csph/dt | ppw for 1 "
+      "%% "
       "[100] | ppw for 1 %% diagonal |\n|---|---|---:|---:|---:|---|---:|---:|---:|---:|\n");
   std::vector<Form> forms{{"TL0", 0.0, 0.0}};
   for (double alpha : opt.hourglass) {
@@ -332,6 +379,11 @@ int main(int argc, char **argv)
       for (const Form &form : forms) print_form(opt, lat, form);
       if (!opt.csv.empty()) write_path(opt, lat, forms);
     }
+    std::printf("\nPhase-speed error omega_h / omega - 1 in %%, per branch (shear, then "
+                "longitudinal), along the first axis\n\n| lattice | form | 4 particles per "
+                "wavelength | 8 | 16 |\n|---|---|---|---|---|\n");
+    for (const std::string &name : opt.lattices)
+      for (const Form &form : forms) print_phase_errors(opt, lattice_by_name(name), form);
   } catch (const std::exception &e) {
     fail(e.what());
   }
