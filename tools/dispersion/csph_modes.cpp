@@ -103,6 +103,13 @@ int main(int argc, char **argv)
               hourglass, omega.size());
   std::printf("largest omega %.6g rad/s, critical Courant of fix csph/dt %.4f\n", omega.back(),
               critical_courant(body, omega.back()));
+  if (scene == "bar") {
+    // held-free bar: omega_1 = pi c / (2 L), the period 4 L / c of examples/bar1d
+    const double c = std::sqrt(body.material.kappa / body.density), theory = 4.0 / c;
+    std::printf("first mode: period %.6g s (continuum 4 L / c = %.6g s, %+.3f %%)\n",
+                2.0 * M_PI / omega.front(), theory,
+                100.0 * (2.0 * M_PI / omega.front() / theory - 1.0));
+  }
   if (scene == "plate") {
     const double young = 2.0e6, nu = 0.3975, rho = 1000.0, height = 0.02, k = 1.875 / 0.2;
     const double theory = 2.0 * M_PI /
