@@ -28,7 +28,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # Defaults for the LAMMPS build this project exists for; all can be overridden with -D.
 set(BUILD_MPI ON CACHE BOOL "")
-set(BUILD_OMP OFF CACHE BOOL "")
+# OpenMP threads: LAMMPS's OPENMP package, and with it the /omp variants of the CSPH pair styles
+set(BUILD_OMP ON CACHE BOOL "")
+set(PKG_OPENMP ON CACHE BOOL "")
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
 set(DOWNLOAD_EIGEN3 OFF CACHE BOOL "")
 # MACHDYN (smd/tlsph) is the peer code the benchmark suite runs beside CSPH (bench/).
@@ -44,6 +46,10 @@ endif()
 set(CSPH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/src/CSPH")
 include("${LAMMPS_SOURCE_DIR}/cmake/Modules/StyleHeaderUtils.cmake")
 RegisterStyles("${CSPH_SOURCE_DIR}")
+# the /omp variants (src/CSPH/OPENMP; in a LAMMPS tree they belong in src/OPENMP)
+if(BUILD_OMP AND PKG_OPENMP)
+  RegisterStylesExt("${CSPH_SOURCE_DIR}/OPENMP" omp CSPH_OMP_SOURCES)
+endif()
 
 add_subdirectory("${LAMMPS_SOURCE_DIR}/cmake" lammps)
 
@@ -52,6 +58,11 @@ if(CSPH_SOURCES)
   target_sources(lammps PRIVATE ${CSPH_SOURCES})
 endif()
 target_include_directories(lammps PRIVATE "${CSPH_SOURCE_DIR}")
+get_property(_csph_omp_sources GLOBAL PROPERTY CSPH_OMP_SOURCES)
+if(_csph_omp_sources)
+  target_sources(lammps PRIVATE ${_csph_omp_sources})
+  target_include_directories(lammps PRIVATE "${CSPH_SOURCE_DIR}/OPENMP")
+endif()
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 
 # Let "lmp -h" and "info config" name CSPH among the installed packages: patch LAMMPS's freshly

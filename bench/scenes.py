@@ -474,24 +474,37 @@ def hard_cases(runner, quick, info):
 
 
 def performance(runner, quick, info):
-    """the cylinder at h = 0.0405 (15633 particles), one run at a time, 1 rank (and TL on 2):
+    """the cylinder at h = 0.0405 (15633 particles), one run at a time, 1 rank (and TL on 2
+    ranks, and on 2 OpenMP threads):
     cost per particle-step, the ratios the performance targets name, and memory; each case
-    is run twice and the faster run kept"""
+    is run three times and the fastest run kept"""
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 600
-    runs = []
-    # every case twice, interleaved, keeping the faster: the host's speed drifts by tens of %
-    for repeat in (1, 2):
+    runs, parallel = [], []
+    # every case three times, interleaved, keeping the fastest: the host's speed drifts by tens
+    # of %. The speed-ups come from runs made back to back: TL on 1 rank, 2 ranks, 2 threads.
+    for repeat in (1, 2, 3):
+        first = len(runs)
+        one = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
+                           tag=f"_perf{repeat}_np1", steps=steps)
+        two = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
+                           tag=f"_perf{repeat}_np2", steps=steps)
+        two.ranks = 2
+        threads = cylinder_run(runner, "TL omp2", big, 1.88, 0, pair="csph/tlsph",
+                               tag=f"_perf{repeat}_omp2", steps=steps)
+        threads.args += ["-sf", "omp", "-pk", "omp", "2"]
+        runs += [one, two, threads]
+        parallel.append((one, two, threads))
         for h in (big, small):
             for label, pair in PERFORMANCE_FORMS:
                 runs.append(cylinder_run(runner, label, h, 1.88, 0, pair=pair,
                                          tag=f"_perf{repeat}", steps=steps))
             runs.append(cylinder_run(runner, "MACHDYN hg10", h, 1.88, 0, hg=10.0,
                                      tag=f"_perf{repeat}", steps=steps))
-        two = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
-                           tag=f"_perf{repeat}_np2", steps=steps)
-        two.ranks = 2
-        runs.append(two)
+        # the history (tip, energies, mode indicator) every 100 steps, not 10: the scene
+        # measures the solver, not the diagnostics
+        for run in runs[first:]:
+            run.args += ["-var", "sample", "100"]
     runner.execute(runs, jobs=1)
     by = {}
     for run in runs:
@@ -523,25 +536,36 @@ def performance(runner, quick, info):
 
     tl, machdyn = per_step("TL"), per_step("MACHDYN hg10")
     plain = per_step("TL0")
-    speedup = tl / (per_step("TL", ranks=2) / 2.0)
+    # the best of the back-to-back triples; wall times, as LAMMPS counts threads as procs
+    def loop(run):
+        return run.log.get("loop") or math.inf
+    speedup = max(loop(one) / loop(two) for one, two, _ in parallel)
+    threaded = max(loop(one) / loop(threads) for one, _, threads in parallel)
+    memory = {label: marginal_memory(label) for label, _ in PERFORMANCE_FORMS}
+    heaviest = max(memory, key=memory.get)
     targets = [
-        ("TL µs per particle-step", tl, "<= 1", tl <= 1.0),
+        ("TL µs per particle-step", tl, "<= 0.2", tl <= 0.2),
         ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
         ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
         ("PSUL3 / TL", per_step("PSUL3") / tl, "<= 2", per_step("PSUL3") / tl <= 2.0),
         ("UL3 / TL", per_step("UL3") / tl, "<= 2", per_step("UL3") / tl <= 2.0),
         ("UL20 / TL", per_step("UL20") / tl, "<= 1.3", per_step("UL20") / tl <= 1.3),
         ("2 ranks / 1 rank speed-up (TL)", speedup, ">= 1.8", speedup >= 1.8),
-        ("TL / MACHDYN memory per particle", marginal_memory("TL") /
-         marginal_memory("MACHDYN hg10"), "< 1",
-         marginal_memory("TL") < marginal_memory("MACHDYN hg10")),
+        ("2 OpenMP threads / 1 thread speed-up (TL, csph/tlsph/omp)", threaded, ">= 1.8",
+         threaded >= 1.8),
+        ("TL / MACHDYN memory per particle", memory["TL"] / marginal_memory("MACHDYN hg10"),
+         "< 1", memory["TL"] < marginal_memory("MACHDYN hg10")),
+        (f"largest CSPH memory per particle ({heaviest}) / MACHDYN",
+         memory[heaviest] / marginal_memory("MACHDYN hg10"), "< 1",
+         memory[heaviest] < marginal_memory("MACHDYN hg10")),
     ]
     natoms = by[("TL", big, 1)].log.get("atoms")
     lines = ["## Performance (cylinder, one run at a time)", "",
              f"{natoms} particles (h = {big}), {steps} steps from the initial state at "
-             f"1.88 m/s, PSUL with eta = {ETA_3D}; the faster of two runs of each case, "
+             f"1.88 m/s, PSUL with eta = {ETA_3D}; the fastest of three runs of each case, "
              f"wall time of the run loop (setup excluded) on 1 rank, per "
-             f"particle-step; 2 ranks for the speed-up. Memory: peak RSS of the process, and "
+             f"particle-step; 2 ranks, or 2 threads of csph/tlsph/omp (wall time), for the "
+             f"speed-ups. Memory: peak RSS of the process, and "
              f"per particle the difference of peak RSS between h = {big} and h = {small} "
              f"over the difference of particles.", "",
              "| target | measured | goal | met |", "|---|---:|---|---|"]

@@ -60,6 +60,11 @@ if(TARGET csph_modes)
                 ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_stability_limit.py $<TARGET_FILE:csph_modes>
                 $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/bar1d)
 endif()
+if(BUILD_OMP AND PKG_OPENMP)
+  csph_add_test(CSPH:omp:threads_equal_serial ${CSPH_PYTHON}
+                ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_omp.py ${MPIEXEC_PROGRAM}
+                $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
+endif()
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)

@@ -104,9 +104,8 @@ void FixCSPHIntegrate::kick()
 
 /* ---------------------------------------------------------------------- */
 
-void FixCSPHIntegrate::initial_integrate(int /*vflag*/)
+void FixCSPHIntegrate::drift()
 {
-  kick();
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
@@ -115,6 +114,14 @@ void FixCSPHIntegrate::initial_integrate(int /*vflag*/)
     for (int d = 0; d < 3; d++)
       if (moving[d]) x[i][d] += dtv * v[i][d];
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHIntegrate::initial_integrate(int /*vflag*/)
+{
+  kick();
+  drift();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -36,10 +36,11 @@ class FixCSPHIntegrate : public Fix {
   void final_integrate() override;
   void reset_dt() override;
 
- private:
+ protected:
   double dtv, dtf;
   bool moving[3];
-  void kick();
+  virtual void kick();
+  virtual void drift();
 };
 
 }    // namespace LAMMPS_NS

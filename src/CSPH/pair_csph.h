@@ -97,8 +97,16 @@ class PairCSPH : public Pair {
   double largest_support() const;
 
   // the per-step pass: F (= f F_r with HISTORY), stress and energy of every member, and the
-  // pair forces; ETA adds the paper's stabilisation, HOURGLASS the penalty
+  // pair forces; ETA adds the paper's stabilisation, HOURGLASS the penalty. The first form runs
+  // on owned atoms from..to-1 into a Sink (pair_csph_force_pass.h), the second on all of them
+  // into SerialSink.
+  struct SerialSink;
+  template <bool HISTORY, bool ETA, bool HOURGLASS, class Sink>
+  void force_pass(int eflag, int from, int to, Sink &);
   template <bool HISTORY, bool ETA, bool HOURGLASS> void force_pass(int eflag);
+  // the pass of the forms without history or eta (TL, direct UL) and the virial; the /omp
+  // variants run it on threads
+  virtual void direct_pass(int eflag, int vflag);
   void stabilisation_force_pass(double eta);
   // f_j at the current positions with the current stencil (eta-stabilised if so built)
   void current_gradient(int j, double *f_rows);
@@ -107,10 +115,9 @@ class PairCSPH : public Pair {
  private:
   void allocate();
   void parse_active(const std::string &, int, bool[3]);
-  std::vector<double> offset_scratch;    // partner offsets of the particle in the pass
-  template <bool BONDS>
+  template <bool BONDS, class Sink>
   void scatter(int j, const struct CSPHStencilRow &, const double *stress, int weights_at,
-               const double *offsets);
+               const double *offsets, Sink &);
 };
 
 }    // namespace LAMMPS_NS

@@ -33,9 +33,5 @@ void PairCSPHTLSPH::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   if (neighbor->ago == 0) partners->refresh_indices(command());
   grow_state();
-  if (hourglass > 0.0)
-    force_pass<false, false, true>(eflag);
-  else
-    force_pass<false, false, false>(eflag);
-  if (vflag_fdotr) virial_fdotr_compute();
+  direct_pass(eflag, vflag);
 }

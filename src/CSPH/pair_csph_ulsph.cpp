@@ -278,14 +278,12 @@ void PairCSPHULSPH::compute(int eflag, int vflag)
       force_pass<true, false, true>(eflag);
     else
       force_pass<true, false, false>(eflag);
-  } else if (rows.hourglass) {
-    force_pass<false, false, true>(eflag);
   } else {
-    force_pass<false, false, false>(eflag);
+    direct_pass(eflag, vflag);
   }
   if (track_increment)
     MPI_Allreduce(&max_increment, &largest_increment, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (vflag_fdotr) virial_fdotr_compute();
+  if (vflag_fdotr && (rows.eta || rows.history)) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */

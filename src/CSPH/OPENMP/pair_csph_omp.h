@@ -1,0 +1,51 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+// The OpenMP variant of a CSPH pair style: the force pass of the forms without history or eta
+// (total Lagrangian, direct updated Lagrangian) split over threads by owned atom, each thread
+// scattering into its own force array (OPENMP's ThrData), reduced by fix omp. Stencil builds,
+// reference updates and the passes of the incremental form stay serial (they write atom->f,
+// which is thread 0's array). The member definitions are in pair_csph_omp_impl.h. Not
+// a style header.
+
+#ifndef LMP_PAIR_CSPH_OMP_H
+#define LMP_PAIR_CSPH_OMP_H
+
+#include "suffix.h"
+#include "thr_omp.h"
+
+namespace LAMMPS_NS {
+
+template <class Base> class PairCSPHOMP : public Base, public ThrOMP {
+ public:
+  explicit PairCSPHOMP(class LAMMPS *lmp) : Base(lmp), ThrOMP(lmp, THR_PAIR)
+  {
+    this->suffix_flag |= Suffix::OMP;
+    this->respa_enable = 0;
+  }
+  double memory_usage() override { return Base::memory_usage() + memory_usage_thr(); }
+
+ protected:
+  void direct_pass(int eflag, int vflag) override;
+
+ private:
+  struct ThreadSink;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

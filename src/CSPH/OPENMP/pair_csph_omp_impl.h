@@ -1,0 +1,110 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+// Member definitions of PairCSPHOMP (pair_csph_omp.h), for the .cpp files of the /omp styles.
+
+#ifndef LMP_PAIR_CSPH_OMP_IMPL_H
+#define LMP_PAIR_CSPH_OMP_IMPL_H
+
+#include "pair_csph_omp.h"
+
+#include "pair_csph_force_pass.h"
+
+#include "comm.h"
+#include "error.h"
+#include "timer.h"
+
+#include "omp_compat.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// one thread's share of the pass: its force array, energy and virial
+template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
+  ThreadSink(PairCSPHOMP *owner, ThrData *data) : pair(owner), thr(data), forces(data->get_f()) {}
+  PairCSPHOMP *pair;
+  ThrData *thr;
+  double **forces;
+  double increment = 0.0;
+  std::vector<double> offsets;
+  int inverted_atom = -1;
+  double inverted_J = 0.0;
+
+  // the whole particle energy to j (two exact halves)
+  void energy(int j, double value)
+  {
+    pair->e_tally_thr(pair, j, j, pair->atom->nlocal, 1, value, 0.0, thr);
+  }
+  void virial(int j, int m, const CSPH::Vec3 &force, const CSPH::Vec3 &separation)
+  {
+    pair->ev_tally_xyz_thr(pair, j, m, pair->atom->nlocal, 1, 0.0, 0.0, force[0], force[1],
+                           force[2], separation[0], separation[1], separation[2], thr);
+  }
+  // an error cannot leave a parallel region: the first inverted atom is reported after it
+  void inverted(int j, double J)
+  {
+    if (inverted_atom >= 0) return;
+    inverted_atom = j;
+    inverted_J = J;
+  }
+};
+
+/* ----------------------------------------------------------------------
+   owned atoms split over the threads; fix omp sums the force arrays, and
+   reduce_thr the energy and the virial (f dot r included)
+------------------------------------------------------------------------- */
+
+template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
+{
+  const int nlocal = this->atom->nlocal;
+  const int nall = nlocal + this->atom->nghost;
+  const int nthreads = this->comm->nthreads;
+  const bool hourglass = this->partners->layout().hourglass;
+  std::vector<int> inverted_atom(nthreads, -1);
+  std::vector<double> inverted_J(nthreads, 0.0);
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nlocal, nall, nthreads, hourglass, \
+                                                 inverted_atom, inverted_J)
+#endif
+  {
+    int from, to, tid;
+    loop_setup_thr(from, to, tid, nlocal, nthreads);
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, this->eatom, this->vatom, nullptr, thr);
+    ThreadSink sink(this, thr);
+    if (hourglass)
+      this->template force_pass<false, false, true>(eflag, from, to, sink);
+    else
+      this->template force_pass<false, false, false>(eflag, from, to, sink);
+    inverted_atom[tid] = sink.inverted_atom;
+    inverted_J[tid] = sink.inverted_J;
+    thr->timer(Timer::PAIR);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+  for (int tid = 0; tid < nthreads; tid++)
+    if (inverted_atom[tid] >= 0) {
+      typename Base::SerialSink report(this);
+      report.inverted(inverted_atom[tid], inverted_J[tid]);
+    }
+}
+
+}    // namespace LAMMPS_NS
+
+#endif

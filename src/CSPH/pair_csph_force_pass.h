@@ -1,0 +1,173 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: CSPH developers
+------------------------------------------------------------------------- */
+
+// The per-step force computation shared by the CSPH pair styles and their /omp variants, over a
+// range of owned members, into a Sink: the forces, energy and virial of the whole process
+// (PairCSPH::SerialSink) or of one thread (the OPENMP variants). HISTORY multiplies the
+// incremental gradient by each particle's reference deformation F_r (incremental updated
+// Lagrangian); ETA adds the stabilisation of Vidal, Bonet & Huerta (2007); HOURGLASS the
+// variational hourglass penalty (csph_hourglass.h). All are template parameters so that a
+// scene pays only for what it asks for. Not a style header: it may include Eigen.
+
+#ifndef LMP_PAIR_CSPH_FORCE_PASS_H
+#define LMP_PAIR_CSPH_FORCE_PASS_H
+
+#include "pair_csph.h"
+
+#include "atom.h"
+#include "csph_eta_stabilisation.h"
+#include "csph_hourglass.h"
+#include "csph_material.h"
+#include "csph_stencil.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+using MapRow = Eigen::Map<CSPH::RowMajor3>;
+using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
+
+// the whole process's share of a pass: atom->f, the pair's energy and virial
+struct PairCSPH::SerialSink {
+  explicit SerialSink(PairCSPH *owner) : pair(owner), forces(owner->atom->f) {}
+  PairCSPH *pair;
+  double **forces;
+  double increment = 0.0;         // largest |f - I| (adaptive updates)
+  std::vector<double> offsets;    // partner offsets of the particle in the pass
+  void energy(int j, double value);
+  void virial(int j, int m, const CSPH::Vec3 &force, const CSPH::Vec3 &separation);
+  void inverted(int j, double J);
+};
+
+/* ----------------------------------------------------------------------
+   f_j = sum_k d_k (x) g_jk with d_k = x_k - x_j in the active directions and
+   the identity in held ones; with KEEP the d_k are kept in `offsets` (3 per
+   partner) for the scatter
+------------------------------------------------------------------------- */
+
+template <bool KEEP>
+inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
+                              const CSPH::ActiveDims &active, double *offsets)
+{
+  const CSPH::Vec3 moving = active.project(CSPH::Vec3::Ones());
+  const CSPH::Vec3 xj = CSPH::Vec3::Map(x[j]);
+  CSPH::Mat3 f = active.held_identity();
+  for (int k = 0; k < row.n; k++) {
+    const CSPH::Vec3 offset = (CSPH::Vec3::Map(x[row.index[k]]) - xj).cwiseProduct(moving);
+    if (KEEP) CSPH::Vec3::Map(offsets + 3 * k) = offset;
+    f.noalias() += offset * CSPH::Vec3::Map(row.gradient(k) + weights_at).transpose();
+  }
+  return f;
+}
+
+/* ----------------------------------------------------------------------
+   sum_k c w_k |d_k|^2, for the hourglass energy
+------------------------------------------------------------------------- */
+
+inline double scaled_squares(const CSPHStencil::Row &row, int at, const double *offset_values)
+{
+  double sum = 0.0;
+  for (int k = 0; k < row.n; k++)
+    sum += row.weight(k, at) * CSPH::Vec3::Map(offset_values + 3 * k).squaredNorm();
+  return sum;
+}
+
+/* ----------------------------------------------------------------------
+   one pass per owned member j: f_j, F (= f_j F_r with HISTORY), stress and
+   energy, then the pair forces -/+ (S_j g_jk [+ c w_jk d_k]) on partner k and
+   on j (ghost forces are summed back by reverse communication), so linear
+   momentum is conserved exactly
+------------------------------------------------------------------------- */
+
+template <bool HISTORY, bool ETA, bool HOURGLASS, class Sink>
+void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
+{
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  const CSPHLayout &rows = partners->layout();
+  const int grad_at = ETA ? rows.eta_weights() : CSPHLayout::GRADIENT;
+  std::vector<double> &offsets = sink.offsets;
+
+  for (int j = from; j < to; j++) {
+    const CSPHStencil::Row row = partners->row(j);
+    if (row.n == 0) continue;
+    if (HOURGLASS) offsets.resize(3 * row.n);
+    CSPH::Mat3 f = gradient_of<HOURGLASS>(row, atom->x, j, grad_at, *active, offsets.data());
+    if (ETA) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
+    const double *values = partners->values(j);
+    const CSPH::Mat3 F = HISTORY ? CSPH::Mat3(f * ConstMapRow(values + rows.history_values())) : f;
+    // deformation since the last reference update, for adaptive updates
+    if (HISTORY && track_increment)
+      sink.increment = std::max(sink.increment, (f - CSPH::Mat3::Identity()).norm());
+    const double J = F.determinant();
+    if (!(J > 0.0)) {
+      sink.inverted(j, J);
+      continue;
+    }
+    MapRow{defgrad[j]} = F;
+    if (rows.metric) MapRow(partners->values(j) + rows.last_gradient_values()) = F;
+    atom->rho[j] = atom->rmass[j] / (J * vfrac[j]);
+
+    const CSPH::Material &law = materials[type[j]];
+    // V0 P F_r^T = V_r P_r: the stress that the incremental weights act on
+    CSPH::Mat3 stress = vfrac[j] * law.first_piola(F);
+    if (HISTORY) stress = stress * ConstMapRow(values + rows.history_values()).transpose();
+    double energy = eflag ? vfrac[j] * law.energy_density(F) : 0.0;
+    if (HOURGLASS) {
+      const ConstMapRow scaled_moment(values + CSPHLayout::SCALED_MOMENT);
+      stress += CSPH::hourglass_stress(f, scaled_moment);
+      if (eflag)
+        energy += CSPH::hourglass_energy(
+            scaled_squares(row, rows.hourglass_weight(), offsets.data()), f, scaled_moment);
+    }
+    if (eflag) sink.energy(j, energy);
+    if (ETA) eta_unit->accumulate(j, row, rows.eta_weights(), stress);
+    scatter<HOURGLASS>(j, row, stress.data(), grad_at, offsets.data(), sink);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pair forces of owned member j: p_k = S g_k [+ c w_k d_k] with the
+   weights g_k at `weights_at` (S column-major); -p_k on partner k, +p_k on j
+------------------------------------------------------------------------- */
+
+template <bool BONDS, class Sink>
+void PairCSPH::scatter(int j, const CSPHStencil::Row &row, const double *stress_values,
+                       int weights_at, const double *offsets, Sink &sink)
+{
+  double **x = atom->x;
+  double **f = sink.forces;
+  const bool tally_virial = vflag_global || vflag_atom;
+  const int bond_at = partners->layout().hourglass_weight();
+  // a copy, so that the writes to f cannot make the compiler reload it; j's share is summed
+  // in registers and written once
+  const CSPH::Mat3 stress = Eigen::Map<const CSPH::Mat3>(stress_values);
+  CSPH::Vec3 on_j = CSPH::Vec3::Zero();
+  for (int k = 0; k < row.n; k++) {
+    const int m = row.index[k];
+    CSPH::Vec3 force = stress * CSPH::Vec3::Map(row.gradient(k) + weights_at);
+    if (BONDS) force += row.weight(k, bond_at) * CSPH::Vec3::Map(offsets + 3 * k);
+    for (int d = 0; d < 3; d++) f[m][d] -= force[d];
+    on_j += force;
+    if (tally_virial) sink.virial(j, m, force, CSPH::Vec3::Map(x[j]) - CSPH::Vec3::Map(x[m]));
+  }
+  for (int d = 0; d < 3; d++) f[j][d] += on_j[d];
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
