@@ -77,7 +77,7 @@ foreach(name tlsph ulsph errors)
 endforeach()
 if(TARGET test_csph_kernel)
   add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
-                   test_csph_hessian test_csph_hourglass)
+                   test_csph_hessian test_csph_hourglass test_csph_plasticity)
 endif()
 if(TARGET test_csph_dispersion)
   add_dependencies(csph-tests csph_dispersion csph_modes test_csph_dispersion)

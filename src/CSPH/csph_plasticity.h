@@ -1,0 +1,94 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   CSPH package for LAMMPS: corrected smoothed particle hydrodynamics for solids.
+   This file is LAMMPS-independent numerics; see src/CSPH/README.
+------------------------------------------------------------------------- */
+
+// Finite-strain J2 plasticity with linear isotropic hardening, multiplicative F = Fe Fp, by
+// return mapping in principal logarithmic stretches (Simo 1992; Simo & Hughes, Computational
+// Inelasticity, 1998, box 9.1). Elastic law: Hencky, psi = K/2 (tr e)^2 + G |dev e|^2 in the
+// logarithmic elastic strain e = ln V_e. The state of a particle is the inverse plastic right
+// Cauchy-Green tensor Cp^-1 = (Fp^T Fp)^-1, which lives in the reference configuration (so a
+// rigid rotation leaves it alone), and the equivalent plastic strain. The return is exact for
+// radial (proportional) paths: a straight path in log strain gives the same state in one step
+// as in many. Plastic flow keeps det Cp^-1 = 1 (the return changes only dev e).
+
+#ifndef CSPH_PLASTICITY_H
+#define CSPH_PLASTICITY_H
+
+#include "csph_linalg.h"
+
+#include <cmath>
+
+namespace CSPH {
+
+struct PlasticState {
+  Mat3 cp_inverse = Mat3::Identity();    // (Fp^T Fp)^-1
+  double plastic_strain = 0.0;           // equivalent plastic strain, sqrt(2/3) |Ep|
+};
+
+struct ReturnMap {
+  Mat3 kirchhoff;           // tau = J sigma
+  PlasticState state;       // at the end of the step
+  double elastic_energy;    // psi(e), per reference volume
+  double dissipation;       // plastic work of the step, per reference volume (>= 0)
+  bool plastic;             // the step yielded
+};
+
+struct J2Plasticity {
+  double bulk = 0.0;         // K
+  double shear = 0.0;        // G
+  double yield = 0.0;        // initial yield stress sigma_y
+  double hardening = 0.0;    // linear isotropic hardening modulus H
+
+  double yield_stress(double plastic_strain) const { return yield + hardening * plastic_strain; }
+
+  // the state at deformation F from the state at the end of the last step
+  ReturnMap return_map(const Mat3 &F, const PlasticState &last) const
+  {
+    const Mat3 trial_b = F * last.cp_inverse * F.transpose();
+    const Eigen::SelfAdjointEigenSolver<Mat3> principal(trial_b);
+    const Mat3 &axes = principal.eigenvectors();
+    Vec3 strain;    // principal logarithmic elastic strains, trial
+    for (int a = 0; a < 3; a++) strain[a] = 0.5 * std::log(principal.eigenvalues()[a]);
+    const double volumetric = strain.sum();
+    Vec3 deviatoric = strain - Vec3::Constant(volumetric / 3.0);
+
+    ReturnMap out;
+    out.state = last;
+    out.plastic = false;
+    out.dissipation = 0.0;
+    const double trial_norm = 2.0 * shear * deviatoric.norm();    // |dev tau|, trial
+    const double radius = std::sqrt(2.0 / 3.0) * yield_stress(last.plastic_strain);
+    if (trial_norm > radius) {
+      // radial return: |dev tau| - 2 G dgamma = sqrt(2/3) (sigma_y + H (eps_p + sqrt(2/3) dgamma))
+      const double increment = (trial_norm - radius) / (2.0 * shear + 2.0 * hardening / 3.0);
+      deviatoric *= 1.0 - 2.0 * shear * increment / trial_norm;
+      out.state.plastic_strain += std::sqrt(2.0 / 3.0) * increment;
+      out.dissipation = increment * 2.0 * shear * deviatoric.norm();
+      out.plastic = true;
+    }
+    strain = deviatoric + Vec3::Constant(volumetric / 3.0);
+    const Vec3 tau = Vec3::Constant(bulk * volumetric) + 2.0 * shear * deviatoric;
+    out.kirchhoff = axes * tau.asDiagonal() * axes.transpose();
+    out.elastic_energy = 0.5 * bulk * volumetric * volumetric + shear * deviatoric.squaredNorm();
+    if (out.plastic) {
+      const Vec3 stretch_sq = (2.0 * strain).array().exp();
+      const Mat3 elastic_b = axes * stretch_sq.asDiagonal() * axes.transpose();
+      const Mat3 F_inverse = F.inverse();
+      out.state.cp_inverse = F_inverse * elastic_b * F_inverse.transpose();
+      // keep it symmetric to round-off
+      out.state.cp_inverse = 0.5 * (out.state.cp_inverse + out.state.cp_inverse.transpose()).eval();
+    }
+    return out;
+  }
+
+  // first Piola-Kirchhoff stress of a return map at F: P = tau F^-T
+  static Mat3 first_piola(const ReturnMap &map, const Mat3 &F)
+  {
+    return map.kirchhoff * F.inverse().transpose();
+  }
+};
+
+}    // namespace CSPH
+
+#endif
