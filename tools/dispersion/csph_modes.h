@@ -17,6 +17,8 @@
 
 #include "csph_dispersion.h"
 
+#include <Eigen/SparseCholesky>
+
 namespace CSPH {
 namespace Dispersion {
 
@@ -68,12 +70,12 @@ namespace Dispersion {
     return st;
   }
 
-  // K, dense, rows and columns dim * particle + direction
-  inline Eigen::MatrixXd body_stiffness(const Body &body)
+  // the second variation of E, entry by entry: add(row, column, value) with rows and columns
+  // dim * particle + direction
+  template <class Add> void assemble_stiffness(const Body &body, Add add)
   {
     const int n = int(body.position.size()), dim = body.dim;
     const Tangent A = material_tangent(body.material, Mat3::Identity(), dim);
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(dim * n, dim * n);
     for (int j = 0; j < n; j++) {
       const ParticleStencil st = particle_stencil(body, j);
       const int nodes = int(st.node.size()), partners = nodes - 1;
@@ -85,7 +87,7 @@ namespace Dispersion {
               for (int b = 0; b < dim; b++)
                 for (int d = 0; d < dim; d++)
                   sum += A[27 * a + 9 * b + 3 * c + d] * st.gradient[s][b] * st.gradient[t][d];
-              K(dim * st.node[s] + a, dim * st.node[t] + c) += body.volume[j] * sum;
+              add(dim * st.node[s] + a, dim * st.node[t] + c, body.volume[j] * sum);
             }
       if (st.coefficient == 0.0) continue;
       for (int k = 0; k < partners; k++) {
@@ -96,37 +98,88 @@ namespace Dispersion {
         for (int s = 0; s < nodes; s++)
           for (int t = 0; t < nodes; t++)
             for (int a = 0; a < dim; a++)
-              K(dim * st.node[s] + a, dim * st.node[t] + a) += scale * C[s] * C[t];
+              add(dim * st.node[s] + a, dim * st.node[t] + a, scale * C[s] * C[t]);
       }
     }
+  }
+
+  // K, dense
+  inline Eigen::MatrixXd body_stiffness(const Body &body)
+  {
+    const int size = body.dim * int(body.position.size());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(size, size);
+    assemble_stiffness(body, [&](int r, int c, double v) {
+      K(r, c) += v;
+    });
     return K;
   }
 
-  // the angular frequencies of the free directions, ascending (negative: an unstable mode)
+  // the free directions (not held) and their 1 / sqrt(mass)
+  struct FreeDirections {
+    std::vector<int> index;    // free number of each direction, -1: held
+    std::vector<double> inverse_root_mass;
+  };
+
+  inline FreeDirections free_directions(const Body &body)
+  {
+    FreeDirections free;
+    for (int i = 0; i < int(body.position.size()); i++)
+      for (int a = 0; a < body.dim; a++) {
+        free.index.push_back(body.held[i] ? -1 : int(free.inverse_root_mass.size()));
+        if (!body.held[i])
+          free.inverse_root_mass.push_back(1.0 / std::sqrt(body.density * body.volume[i]));
+      }
+    return free;
+  }
+
+  inline double signed_root(double square)
+  {
+    return square >= 0.0 ? std::sqrt(square) : -std::sqrt(-square);
+  }
+
+  // the angular frequencies of the free directions, ascending (negative: an unstable mode);
+  // dense, for bodies of a few thousand directions
   inline std::vector<double> body_frequencies(const Body &body)
   {
-    const Eigen::MatrixXd K = body_stiffness(body);
-    std::vector<int> free;
-    std::vector<double> inverse_root_mass;
-    for (int i = 0; i < int(body.position.size()); i++) {
-      if (body.held[i]) continue;
-      for (int a = 0; a < body.dim; a++) {
-        free.push_back(body.dim * i + a);
-        inverse_root_mass.push_back(1.0 / std::sqrt(body.density * body.volume[i]));
-      }
-    }
-    const int m = int(free.size());
-    Eigen::MatrixXd scaled(m, m);
-    for (int r = 0; r < m; r++)
-      for (int c = 0; c < m; c++)
-        scaled(r, c) = inverse_root_mass[r] * K(free[r], free[c]) * inverse_root_mass[c];
+    const FreeDirections free = free_directions(body);
+    const int m = int(free.inverse_root_mass.size());
+    Eigen::MatrixXd scaled = Eigen::MatrixXd::Zero(m, m);
+    assemble_stiffness(body, [&](int r, int c, double v) {
+      const int fr = free.index[r], fc = free.index[c];
+      if (fr >= 0 && fc >= 0)
+        scaled(fr, fc) += free.inverse_root_mass[fr] * v * free.inverse_root_mass[fc];
+    });
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(scaled, Eigen::EigenvaluesOnly);
     std::vector<double> omega(m);
-    for (int i = 0; i < m; i++) {
-      const double square = solver.eigenvalues()[i];
-      omega[i] = square >= 0.0 ? std::sqrt(square) : -std::sqrt(-square);
-    }
+    for (int i = 0; i < m; i++) omega[i] = signed_root(solver.eigenvalues()[i]);
     return omega;
+  }
+
+  // the lowest angular frequency, by inverse iteration on the sparse K (large bodies)
+  inline double lowest_frequency(const Body &body)
+  {
+    const FreeDirections free = free_directions(body);
+    const int m = int(free.inverse_root_mass.size());
+    std::vector<Eigen::Triplet<double>> entries;
+    assemble_stiffness(body, [&](int r, int c, double v) {
+      const int fr = free.index[r], fc = free.index[c];
+      if (fr >= 0 && fc >= 0)
+        entries.emplace_back(fr, fc, free.inverse_root_mass[fr] * v * free.inverse_root_mass[fc]);
+    });
+    Eigen::SparseMatrix<double> scaled(m, m);
+    scaled.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor(scaled);
+    if (factor.info() != Eigen::Success)
+      throw std::runtime_error("the stiffness of the free directions is not positive definite");
+    Eigen::VectorXd x = Eigen::VectorXd::Ones(m);
+    double rayleigh = 0.0;
+    for (int it = 0; it < 200; it++) {
+      x = factor.solve(x).normalized();
+      const double next = x.dot(scaled * x);
+      if (std::abs(next - rayleigh) <= 1e-14 * next) break;
+      rayleigh = next;
+    }
+    return std::sqrt(rayleigh);
   }
 
 }    // namespace Dispersion

@@ -231,3 +231,22 @@ TEST(Dispersion, MechanismsOfTL0AreHeldByHourglassEnergy)
     EXPECT_EQ(blind, (1 << dim) - 1) << name;
   }
 }
+
+// the sparse inverse iteration finds the lowest frequency of the dense eigen solver (a plate
+// of 7 particles across, clamped at one end)
+TEST(Dispersion, SparseLowestModeEqualsDense)
+{
+  Body body;
+  body.dim = 2;
+  body.material = unit_neohookean(0.3975);
+  body.support = 2.0;
+  for (int i = -4; i <= 30; i++)
+    for (int j = 0; j < 7; j++) {
+      body.position.emplace_back(i, j, 0.0);
+      body.volume.push_back(1.0);
+      body.held.push_back(i <= 0);
+    }
+  const double dense = body_frequencies(body).front();
+  EXPECT_GT(dense, 0.0);
+  EXPECT_NEAR(lowest_frequency(body), dense, 1e-9 * dense);
+}
