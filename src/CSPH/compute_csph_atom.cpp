@@ -34,7 +34,8 @@ using namespace LAMMPS_NS;
 using CSPH::Mat3;
 
 static const char *const KEYWORDS =
-    "J, F, stress, vonmises, energy, partners, nonaffine or hourglass";
+    "J, F, stress, vonmises, energy, plastic_strain, plastic_work, partners, nonaffine or "
+    "hourglass";
 
 /* ----------------------------------------------------------------------
    compute ID group csph/atom keyword ...
@@ -68,6 +69,12 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       columns += 1;
     } else if (key == "nonaffine") {
       quantities.push_back(NONAFFINE);
+      columns += 1;
+    } else if (key == "plastic_strain") {
+      quantities.push_back(PLASTIC_STRAIN);
+      columns += 1;
+    } else if (key == "plastic_work") {
+      quantities.push_back(PLASTIC_WORK);
       columns += 1;
     } else if (key == "hourglass") {
       quantities.push_back(HOURGLASS);
@@ -105,6 +112,11 @@ void ComputeCSPHAtom::fill(int i, double *row) const
 {
   const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
   const CSPH::Material &law = pair->material(atom->type[i]);
+  const double *plastic = pair->plastic_state(i);
+  // a plastic particle's stress and energy at the end of the step: the return map from the
+  // state of that step at the same F flows no further
+  CSPH::ReturnMap map{};
+  if (plastic) map = law.plasticity().return_map(F, CSPH::unpack_plastic(plastic));
   int n = 0;
   for (const auto quantity : quantities) {
     switch (quantity) {
@@ -116,15 +128,21 @@ void ComputeCSPHAtom::fill(int i, double *row) const
           for (int b = 0; b < 3; b++) row[n++] = F(a, b);
         break;
       case STRESS: {
-        const Mat3 sigma = law.cauchy(F);
+        const Mat3 sigma = plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F);
         const int rows[6] = {0, 1, 2, 0, 0, 1}, cols[6] = {0, 1, 2, 1, 2, 2};
         for (int c = 0; c < 6; c++) row[n++] = sigma(rows[c], cols[c]);
       } break;
       case VONMISES:
-        row[n++] = CSPH::von_mises(law.cauchy(F));
+        row[n++] = CSPH::von_mises(plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F));
         break;
       case ENERGY:
-        row[n++] = atom->vfrac[i] * law.energy_density(F);
+        row[n++] = atom->vfrac[i] * (plastic ? map.elastic_energy : law.energy_density(F));
+        break;
+      case PLASTIC_STRAIN:
+        row[n++] = plastic ? plastic[9] : 0.0;
+        break;
+      case PLASTIC_WORK:
+        row[n++] = plastic ? plastic[10] : 0.0;
         break;
       case PARTNERS:
         row[n++] = pair->stencil().count(i);

@@ -35,7 +35,18 @@ class ComputeCSPHAtom : public Compute {
   double memory_usage() override;
 
  private:
-  enum Quantity { JACOBIAN, DEFGRAD, STRESS, VONMISES, ENERGY, PARTNERS, NONAFFINE, HOURGLASS };
+  enum Quantity {
+    JACOBIAN,
+    DEFGRAD,
+    STRESS,
+    VONMISES,
+    ENERGY,
+    PLASTIC_STRAIN,
+    PLASTIC_WORK,
+    PARTNERS,
+    NONAFFINE,
+    HOURGLASS
+  };
   std::vector<Quantity> quantities;
   int ncolumns, nmax, nmax_gradient;
   double **values;

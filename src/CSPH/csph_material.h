@@ -7,6 +7,7 @@
 #define CSPH_MATERIAL_H
 
 #include "csph_linalg.h"
+#include "csph_plasticity.h"
 
 #include <cmath>
 
@@ -16,15 +17,25 @@ namespace CSPH {
 //   LINEAR_VOLUMETRIC: psi = kappa/2 (J-1)^2, sigma = kappa (J-1) I (1-D bar of the paper)
 //   NEO_HOOKEAN:       psi = mu/2 (J^-2/3 tr C - 3) + kappa/2 (J-1)^2  (nearly incompressible,
 //                      decoupled form of Bonet & Wood)
-enum class MaterialModel { LINEAR_VOLUMETRIC, NEO_HOOKEAN };
+enum class MaterialModel { LINEAR_VOLUMETRIC, NEO_HOOKEAN, J2_PLASTIC };
 
 struct Material {
   MaterialModel model = MaterialModel::LINEAR_VOLUMETRIC;
   double kappa = 0.0;    // bulk modulus
-  double mu = 0.0;       // shear modulus (NEO_HOOKEAN only)
+  double mu = 0.0;       // shear modulus (NEO_HOOKEAN, J2_PLASTIC)
+  // J2_PLASTIC: Hencky elasticity (kappa, mu) with J2 plasticity, a state per particle
+  // (csph_plasticity.h); the functions below are its elastic response without plastic flow
+  double yield = 0.0, hardening = 0.0;
+
+  bool plastic() const { return model == MaterialModel::J2_PLASTIC; }
+  J2Plasticity plasticity() const { return {kappa, mu, yield, hardening}; }
 
   double energy_density(const Mat3 &F) const
   {
+    if (plastic()) {
+      const J2Plasticity elastic{kappa, mu, HUGE_VAL, 0.0};
+      return elastic.return_map(F, PlasticState()).elastic_energy;
+    }
     const double J = F.determinant();
     const double volumetric = 0.5 * kappa * (J - 1.0) * (J - 1.0);
     if (model == MaterialModel::LINEAR_VOLUMETRIC) return volumetric;
@@ -35,6 +46,10 @@ struct Material {
   // first Piola-Kirchhoff stress P = d psi / d F; J must be positive
   Mat3 first_piola(const Mat3 &F) const
   {
+    if (plastic()) {
+      const J2Plasticity elastic{kappa, mu, HUGE_VAL, 0.0};
+      return J2Plasticity::first_piola(elastic.return_map(F, PlasticState()), F);
+    }
     const double J = F.determinant();
     const Mat3 F_invT = F.inverse().transpose();
     Mat3 P = (kappa * J * (J - 1.0)) * F_invT;
@@ -52,7 +67,7 @@ struct Material {
   // modulus of the slowest wave the material carries
   double hourglass_modulus() const
   {
-    return model == MaterialModel::NEO_HOOKEAN && mu > 0.0 ? mu : kappa;
+    return model != MaterialModel::LINEAR_VOLUMETRIC && mu > 0.0 ? mu : kappa;
   }
 
   // small-strain P-wave modulus: wave speed c = sqrt(modulus / rho0)

@@ -27,7 +27,8 @@ using namespace LAMMPS_NS;
 using CSPH::Material;
 using CSPH::MaterialModel;
 
-static const char *const MODELS = "linear/volumetric kappa K | neohookean mu G kappa K";
+static const char *const MODELS =
+    "linear/volumetric kappa K | neohookean mu G kappa K | j2 mu G kappa K yield Y hardening H";
 
 /* ---------------------------------------------------------------------- */
 
@@ -54,6 +55,17 @@ double CSPHMaterialReader::positive_value(const std::vector<std::string> &words,
 
 /* ---------------------------------------------------------------------- */
 
+double CSPHMaterialReader::non_negative_value(const std::vector<std::string> &words, size_t pos,
+                                              const std::string &where) const
+{
+  if (pos + 1 < words.size() && utils::is_double(words[pos + 1]) &&
+      std::strtod(words[pos + 1].c_str(), nullptr) == 0.0)
+    return 0.0;
+  return positive_value(words, pos, where);
+}
+
+/* ---------------------------------------------------------------------- */
+
 Material CSPHMaterialReader::parse(const std::vector<std::string> &words, size_t &pos,
                                    const std::string &where) const
 {
@@ -68,6 +80,9 @@ Material CSPHMaterialReader::parse(const std::vector<std::string> &words, size_t
   } else if (model == "neohookean") {
     material.model = MaterialModel::NEO_HOOKEAN;
     required = {"mu", "kappa"};
+  } else if (model == "j2") {
+    material.model = MaterialModel::J2_PLASTIC;
+    required = {"mu", "kappa", "yield", "hardening"};
   } else {
     error->all(FLERR, "{}: unknown material model '{}' {}; expected {}", command, model, where,
                MODELS);
@@ -76,9 +91,13 @@ Material CSPHMaterialReader::parse(const std::vector<std::string> &words, size_t
     if (pos >= words.size() || words[pos] != key)
       error->all(FLERR, "{}: material {} needs '{} <value>' {}, got '{}'", command, model, key,
                  where, pos < words.size() ? words[pos] : std::string("end of line"));
-    const double value = positive_value(words, pos, where);
+    // a perfectly plastic material has no hardening
+    const double value = key == "hardening" ? non_negative_value(words, pos, where)
+                                            : positive_value(words, pos, where);
     if (key == "kappa") material.kappa = value;
     if (key == "mu") material.mu = value;
+    if (key == "yield") material.yield = value;
+    if (key == "hardening") material.hardening = value;
     pos += 2;
   }
   return material;

@@ -34,6 +34,9 @@ class CSPHMaterialReader : protected Pointers {
   // the value after words[pos] (the keyword) as a positive finite number
   double positive_value(const std::vector<std::string> &words, size_t pos,
                         const std::string &where) const;
+  // 0, or as positive_value
+  double non_negative_value(const std::vector<std::string> &words, size_t pos,
+                            const std::string &where) const;
 
  private:
   std::string command;

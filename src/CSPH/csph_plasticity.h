@@ -89,6 +89,27 @@ struct J2Plasticity {
   }
 };
 
+// A particle's state as stored with its partners (CSPHLayout::plastic_values): Cp^-1 - I
+// (row-major, zero initially), the equivalent plastic strain, the plastic work done on it
+constexpr int PLASTIC_VALUES = 11;
+
+inline PlasticState unpack_plastic(const double *values)
+{
+  PlasticState state;
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) state.cp_inverse(a, b) = (a == b) + values[3 * a + b];
+  state.plastic_strain = values[9];
+  return state;
+}
+
+inline void pack_plastic(const PlasticState &state, double work, double *values)
+{
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) values[3 * a + b] = state.cp_inverse(a, b) - (a == b);
+  values[9] = state.plastic_strain;
+  values[10] += work;
+}
+
 }    // namespace CSPH
 
 #endif

@@ -139,19 +139,25 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
    partners and weights of all owned members in the source configuration
 ------------------------------------------------------------------------- */
 
-void CSPHStencil::build(const Source &source, const std::string &command)
+int CSPHStencil::build(const Source &source, const std::string &command)
 {
   find_partners(source, command);
   double worst = 1.0;
   tagint worst_atom = 0;
-  int poor = 0;
+  int poor = 0, kept = 0;
   for (int j = 0, first = 0; j < atom->nlocal; first += found.count[j], j++) {
     if (source.only && !source.only[j]) continue;
     if (!client.member(j)) {
       store->set_partners(j, 0, nullptr);
       continue;
     }
-    const double rcond = store_row(j, first, source, command);
+    bool stored = true;
+    const double rcond = store_row(j, first, source, command, source.only != nullptr, stored);
+    if (!stored) {
+      source.only[j] = 0;
+      kept++;
+      continue;
+    }
     if (rcond >= RCOND_WARN) continue;
     poor++;
     if (rcond < worst) {
@@ -161,6 +167,7 @@ void CSPHStencil::build(const Source &source, const std::string &command)
   }
   warn_ill_conditioned(poor, worst, worst_atom, command);
   store->mark_built();
+  return kept;
 }
 
 /* ----------------------------------------------------------------------
@@ -212,7 +219,8 @@ void CSPHStencil::find_partners(const Source &source, const std::string &command
    reciprocal condition number of its correction matrix
 ------------------------------------------------------------------------- */
 
-double CSPHStencil::store_row(int j, int first, const Source &source, const std::string &command)
+double CSPHStencil::store_row(int j, int first, const Source &source, const std::string &command,
+                              bool keep_poor, bool &stored)
 {
   const int n = found.count[j];
   const double support = client.support(j);
@@ -231,6 +239,8 @@ double CSPHStencil::store_row(int j, int first, const Source &source, const std:
   const CSPH::GradientFit fit = CSPH::least_squares_gradient(
       kernel, support, active, n, found.distance.data() + first, found.fit.data() + first,
       volume_scratch.data(), gradient_scratch.data(), weight_scratch.data());
+  stored = !(keep_poor && fit.rcond < RCOND_WARN);
+  if (!stored) return fit.rcond;
   if (fit.rcond < RCOND_MIN)
     error->one(FLERR,
                "{}: gradient correction matrix of atom {} is singular (reciprocal "

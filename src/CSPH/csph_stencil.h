@@ -17,6 +17,7 @@
 #include "pointers.h"
 
 #include "csph_correction.h"
+#include "csph_plasticity.h"
 
 #include <vector>
 
@@ -43,9 +44,14 @@ struct CSPHLayout {
   // per particle the inverse metric of its last rebuild and the deformation gradient of the
   // last force evaluation (direct form: they migrate and restart with the particle)
   bool metric = false;
+  bool plastic = false;    // per particle the J2 state (csph_plasticity.h), when a type is plastic
 
   int per_partner() const { return 3 + int(hourglass) + 4 * int(eta); }
-  int per_atom() const { return 9 * (int(hourglass) + int(history) + 2 * int(metric)); }
+  int per_atom() const
+  {
+    return 9 * (int(hourglass) + int(history) + 2 * int(metric)) +
+        CSPH::PLASTIC_VALUES * int(plastic);
+  }
   static constexpr int GRADIENT = 0;
   int hourglass_weight() const { return 3; }
   int eta_weights() const { return 3 + int(hourglass); }
@@ -53,6 +59,7 @@ struct CSPHLayout {
   int history_values() const { return 9 * int(hourglass); }
   int metric_values() const { return 9 * (int(hourglass) + int(history)); }
   int last_gradient_values() const { return metric_values() + 9; }
+  int plastic_values() const { return 9 * (int(hourglass) + int(history) + 2 * int(metric)); }
 };
 
 // The partners of one owned atom: local indices (closest image) and their weights
@@ -94,7 +101,9 @@ class CSPHStencil : protected Pointers {
     // the support in the search positions
     double **metric = nullptr;
     const class NeighList *list = nullptr;    // candidates, else bins over `search`
-    const char *only = nullptr;               // owned atoms whose rows are rebuilt, nullptr: all
+    // owned atoms whose rows are rebuilt, nullptr: all; a partial rebuild keeps the old row of
+    // an atom whose new one would be ill-conditioned, and clears its flag
+    char *only = nullptr;
   };
 
   CSPHStencil(class LAMMPS *, class FixCSPHPartners *, const CSPH::Kernel &,
@@ -102,7 +111,8 @@ class CSPHStencil : protected Pointers {
 
   void set_layout(const CSPHLayout &);
   const CSPHLayout &layout() const { return rows; }
-  void build(const Source &, const std::string &command);
+  // the number of rows kept (partial rebuilds only)
+  int build(const Source &, const std::string &command);
   void refresh_indices(const std::string &command);
   Row row(int j) const;
   int count(int j) const;
@@ -137,7 +147,8 @@ class CSPHStencil : protected Pointers {
 
   void find_partners(const Source &, const std::string &command);
   void gather(int j, const Source &, const std::string &command);
-  double store_row(int j, int first, const Source &, const std::string &command);
+  double store_row(int j, int first, const Source &, const std::string &command, bool keep_poor,
+                   bool &stored);
   void warn_ill_conditioned(int, double, tagint, const std::string &command) const;
 };
 

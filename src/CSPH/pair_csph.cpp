@@ -325,7 +325,17 @@ CSPHLayout PairCSPH::layout() const
 {
   CSPHLayout rows;
   rows.hourglass = hourglass > 0.0;
+  for (int type = 1; type <= atom->ntypes; type++)
+    rows.plastic = rows.plastic || (setflag[type][type] && materials[type].plastic());
   return rows;
+}
+
+/* ---------------------------------------------------------------------- */
+
+const double *PairCSPH::plastic_state(int i) const
+{
+  if (!materials[atom->type[i]].plastic()) return nullptr;
+  return partners->values(i) + partners->layout().plastic_values();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -60,6 +60,9 @@ class PairCSPH : public Pair {
   double wave_crossing_time(int groupbit) const;
   // deformation gradient of owned atom i at the last force evaluation, row-major
   const double *deformation_gradient(int i) const { return defgrad[i]; }
+  // the plastic state of owned atom i (csph_plasticity.h, unpack_plastic), nullptr for a
+  // material without one
+  const double *plastic_state(int i) const;
 
   // for the stencil: support radius of owned atom j, and alpha times its hourglass modulus
   virtual double particle_support(int j) const;

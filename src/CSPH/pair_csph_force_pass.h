@@ -87,6 +87,21 @@ inline double scaled_squares(const CSPHStencil::Row &row, int at, const double *
 }
 
 /* ----------------------------------------------------------------------
+   V0 P of a plastic particle from its state at the end of the last step;
+   the new state and the step's plastic work go into `state`, its elastic
+   energy into `energy`
+------------------------------------------------------------------------- */
+
+inline CSPH::Mat3 plastic_stress(const CSPH::Material &law, const CSPH::Mat3 &F, double volume,
+                                 double *state, double &energy)
+{
+  const CSPH::ReturnMap map = law.plasticity().return_map(F, CSPH::unpack_plastic(state));
+  CSPH::pack_plastic(map.state, volume * map.dissipation, state);
+  energy = volume * map.elastic_energy;
+  return volume * CSPH::J2Plasticity::first_piola(map, F);
+}
+
+/* ----------------------------------------------------------------------
    one pass per owned member j: f_j, F (= f_j F_r with HISTORY), stress and
    energy, then the pair forces -/+ (S_j g_jk [+ c w_jk d_k]) on partner k and
    on j (ghost forces are summed back by reverse communication), so linear
@@ -123,10 +138,13 @@ void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
     atom->rho[j] = atom->rmass[j] / (J * vfrac[j]);
 
     const CSPH::Material &law = materials[type[j]];
+    double energy = 0.0;
     // V0 P F_r^T = V_r P_r: the stress that the incremental weights act on
-    CSPH::Mat3 stress = vfrac[j] * law.first_piola(F);
+    CSPH::Mat3 stress = law.plastic()
+        ? plastic_stress(law, F, vfrac[j], partners->values(j) + rows.plastic_values(), energy)
+        : CSPH::Mat3(vfrac[j] * law.first_piola(F));
+    if (eflag && !law.plastic()) energy = vfrac[j] * law.energy_density(F);
     if (HISTORY) stress = stress * ConstMapRow(values + rows.history_values()).transpose();
-    double energy = eflag ? vfrac[j] * law.energy_density(F) : 0.0;
     if (HOURGLASS) {
       const ConstMapRow scaled_moment(values + CSPHLayout::SCALED_MOMENT);
       stress += CSPH::hourglass_stress(f, scaled_moment);

@@ -37,10 +37,10 @@ void PairCSPH::write_restart(FILE *fp)
     fwrite(&setflag[i][i], sizeof(int), 1, fp);
     if (!setflag[i][i]) continue;
     const int model = static_cast<int>(materials[i].model);
+    const CSPH::Material &law = materials[i];
+    const double values[5] = {law.kappa, law.mu, support_radius[i], law.yield, law.hardening};
     fwrite(&model, sizeof(int), 1, fp);
-    fwrite(&materials[i].kappa, sizeof(double), 1, fp);
-    fwrite(&materials[i].mu, sizeof(double), 1, fp);
-    fwrite(&support_radius[i], sizeof(double), 1, fp);
+    fwrite(values, sizeof(double), 5, fp);
   }
 }
 
@@ -56,17 +56,19 @@ void PairCSPH::read_restart(FILE *fp)
     MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
     if (!setflag[i][i]) continue;
     int model = 0;
-    double values[3] = {0.0, 0.0, 0.0};
+    double values[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
     if (me == 0) {
       utils::sfread(FLERR, &model, sizeof(int), 1, fp, nullptr, error);
-      utils::sfread(FLERR, values, sizeof(double), 3, fp, nullptr, error);
+      utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
     }
     MPI_Bcast(&model, 1, MPI_INT, 0, world);
-    MPI_Bcast(values, 3, MPI_DOUBLE, 0, world);
+    MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
     materials[i].model = static_cast<CSPH::MaterialModel>(model);
     materials[i].kappa = values[0];
     materials[i].mu = values[1];
     support_radius[i] = values[2];
+    materials[i].yield = values[3];
+    materials[i].hardening = values[4];
   }
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];

@@ -47,9 +47,9 @@ static constexpr double DEFAULT_DISTORTION = 0.6931471805599453;
 PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
     PairCSPH(lmp), update_every(20), adaptive(0.0), distortion(DEFAULT_DISTORTION),
     incremental(false), scale_support(false), eta_form(nullptr), last_update(0),
-    updates_this_run(0), rebuilt_this_run(0), updates_total(0.0), rebuilt_total(0.0),
-    largest_increment(0.0), volume_at_update(nullptr), metric(nullptr), rebuild(nullptr),
-    nmax_update(0), comm_stage(COMM_VOLUME)
+    updates_this_run(0), rebuilt_this_run(0), kept_this_run(0), updates_total(0.0),
+    rebuilt_total(0.0), largest_increment(0.0), volume_at_update(nullptr), metric(nullptr),
+    rebuild(nullptr), nmax_update(0), comm_stage(COMM_VOLUME)
 {
   comm_forward = 9;
   comm_reverse = 9;
@@ -233,7 +233,7 @@ void PairCSPHULSPH::init_style()
 void PairCSPHULSPH::setup()
 {
   PairCSPH::setup();
-  updates_this_run = rebuilt_this_run = 0;
+  updates_this_run = rebuilt_this_run = kept_this_run = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -291,11 +291,13 @@ void PairCSPHULSPH::compute(int eflag, int vflag)
 void PairCSPHULSPH::finish()
 {
   if (comm->me == 0)
-    utils::logmesg(lmp, "{}: {} reference updates in this run (update {}, {}), {} rows rebuilt\n",
+    utils::logmesg(lmp,
+                   "{}: {} reference updates in this run (update {}, {}), {} rows rebuilt, {} "
+                   "kept (new stencil ill-conditioned)\n",
                    command(), updates_this_run, update_every,
                    incremental ? fmt::format("adaptive {}", adaptive)
                                : fmt::format("distortion {}", distortion),
-                   rebuilt_this_run);
+                   rebuilt_this_run, kept_this_run);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -66,6 +66,7 @@ class PairCSPHULSPH : public PairCSPH {
   class CSPHEtaStabilisation *eta_form;
   bigint last_update;    // step of the last reference update
   bigint updates_this_run, rebuilt_this_run;
+  bigint kept_this_run;    // rows left as they were: their new stencil was ill-conditioned
   double updates_total, rebuilt_total;    // since the style was created, for extract()
   double largest_increment;               // max |f - I| over all processes at the last step
   double *volume_at_update;               // incremental: V_r per atom (and ghost)

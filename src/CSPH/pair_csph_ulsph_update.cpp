@@ -118,12 +118,15 @@ void PairCSPHULSPH::update_direct()
   current.metric = metric;
   current.list = list;
   current.only = rebuild;
-  partners->build(current, command());
+  local = partners->build(current, command());
+  bigint kept = 0;
+  MPI_Allreduce(&local, &kept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const int at = partners->layout().metric_values();
   for (int j = 0; j < atom->nlocal; j++)
     if (rebuild[j]) MapRow(partners->values(j) + at) = ConstMapRow(metric[j]).inverse();
-  rebuilt_this_run += total;
-  rebuilt_total += total;
+  rebuilt_this_run += total - kept;
+  rebuilt_total += total - kept;
+  kept_this_run += kept;
 }
 
 /* ----------------------------------------------------------------------

@@ -99,6 +99,11 @@ TEST_F(CSPHErrors, PairCoeffArguments)
     expect_error("pair_coeff * * rubber mu 1 kappa 1 support 2", "unknown material model 'rubber'");
     expect_error("pair_coeff * * neohookean mu 1 kappa 1", "missing 'support <radius>'");
     expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 0", "support must be positive");
+    expect_error("pair_coeff * * j2 mu 1 kappa 1 support 2", "needs 'yield <value>'");
+    expect_error("pair_coeff * * j2 mu 1 kappa 1 yield 0 hardening 1 support 2",
+                 "yield must be positive");
+    expect_error("pair_coeff * * j2 mu 1 kappa 1 yield 1 hardening -1 support 2",
+                 "hardening must be positive");
     expect_error("pair_coeff * * neohookean mu 1 kappa 1 support 2 extra 3",
                  "unknown keyword extra");
     expect_error("pair_coeff * * linear/volumetric kappa", "missing value of kappa");
@@ -114,7 +119,7 @@ TEST_F(CSPHErrors, MaterialFiles)
     expect_error("pair_coeff * * file no_such_file.csph rubber support 2",
                  "cannot open material file no_such_file.csph");
     expect_error("pair_coeff * * file materials.csph no_such_entry support 2",
-                 "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber)");
+                 "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber taylor_copper)");
     const std::string file = ::testing::TempDir() + "csph_bad.csph";
     FILE *fp               = fopen(file.c_str(), "w");
     fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 "

@@ -435,3 +435,60 @@ TEST_F(TLSPH, StableTimeStepIncludesHourglassStiffness)
         EXPECT_NEAR(lmp->update->dt, 0.3 / speed, 1.0e-12 / speed) << "alpha " << alpha;
     }
 }
+
+// J2 plasticity through the pair style: under an affine radial path (uniaxial strain in
+// steps, one force evaluation each, every particle's F exact) each particle's equivalent
+// plastic strain is the closed form of the return map, the stress lies on the yield surface,
+// the plastic work is positive, and the state survives a restart and further loading
+TEST_F(TLSPH, PlasticBlockFollowsTheReturnMapThroughRestart)
+{
+    const char *const J2 =
+        "pair_coeff * * j2 mu 1.0e5 kappa 1.0e6 yield 2.0e3 hardening 1.0e4 support 2.0";
+    const double shear = 1.0e5, yield = 2.0e3, hardening = 1.0e4;
+    const auto expected = [&](double e) {
+        const double excess = 2.0 * shear * e * std::sqrt(2.0 / 3.0) - std::sqrt(2.0 / 3.0) * yield;
+        return excess > 0.0 ? std::sqrt(2.0 / 3.0) * excess / (2.0 * shear + 2.0 * hardening / 3.0)
+                            : 0.0;
+    };
+    make_block(5, 5, 5, 0.2);
+    commands({"pair_style csph/tlsph", J2, "comm_modify cutoff 8.0"});
+    run0();
+    const auto stretch = [&](double e) {
+        Mat3 A  = Mat3::Identity();
+        A(0, 0) = std::exp(e);
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        run0();
+    };
+    const auto check = [&](double e, const char *stage) {
+        double **state   = peratom("plastic_strain plastic_work stress");
+        double worst     = 0.0;
+        double surface   = 0.0;
+        double least_work = HUGE_VAL;
+        for (int i = 0; i < nlocal(); i++) {
+            worst           = std::max(worst, std::abs(state[i][0] - expected(e)));
+            least_work      = std::min(least_work, state[i][1]);
+            // sigma = diag(s_xx, s_yy, s_yy): J |dev sigma| = sqrt(2/3) J |s_xx - s_yy|
+            const double J  = std::exp(e);
+            const double dev = std::sqrt(2.0 / 3.0) * J * std::abs(state[i][2] - state[i][3]);
+            surface = std::max(surface, std::abs(dev - std::sqrt(2.0 / 3.0) *
+                                                           (yield + hardening * state[i][0])));
+        }
+        EXPECT_LT(worst, 1.0e-10) << stage;
+        EXPECT_LT(surface, 1.0e-6 * yield) << stage;
+        EXPECT_GT(least_work, 0.0) << stage;
+    };
+    for (int step = 1; step <= 10; step++) stretch(0.005 * step);
+    ASSERT_GT(expected(0.05), 0.01);
+    check(0.05, "after loading");
+    const std::string base = ::testing::TempDir() + "csph_plastic";
+    command("write_restart " + base + ".restart");
+    command("clear");
+    command("read_restart " + base + ".restart");
+    command("comm_modify cutoff 8.0");
+    run0();
+    check(0.05, "after read_restart");
+    for (int step = 11; step <= 14; step++) stretch(0.005 * step);
+    check(0.07, "after loading on");
+}
