@@ -117,6 +117,9 @@ void ComputeCSPHAtom::fill(int i, double *row) const
   // state of that step at the same F flows no further
   CSPH::ReturnMap map{};
   if (plastic) map = law.plasticity().return_map(F, CSPH::unpack_plastic(plastic));
+  const auto cauchy = [&]() -> Mat3 {
+    return plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F);
+  };
   int n = 0;
   for (const auto quantity : quantities) {
     switch (quantity) {
@@ -128,12 +131,12 @@ void ComputeCSPHAtom::fill(int i, double *row) const
           for (int b = 0; b < 3; b++) row[n++] = F(a, b);
         break;
       case STRESS: {
-        const Mat3 sigma = plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F);
+        const Mat3 sigma = cauchy();
         const int rows[6] = {0, 1, 2, 0, 0, 1}, cols[6] = {0, 1, 2, 1, 2, 2};
         for (int c = 0; c < 6; c++) row[n++] = sigma(rows[c], cols[c]);
       } break;
       case VONMISES:
-        row[n++] = CSPH::von_mises(plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F));
+        row[n++] = CSPH::von_mises(cauchy());
         break;
       case ENERGY:
         row[n++] = atom->vfrac[i] * (plastic ? map.elastic_energy : law.energy_density(F));

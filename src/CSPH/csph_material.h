@@ -29,13 +29,15 @@ struct Material {
 
   bool plastic() const { return model == MaterialModel::J2_PLASTIC; }
   J2Plasticity plasticity() const { return {kappa, mu, yield, hardening}; }
+  // the response of a J2 material that has not flowed: Hencky elasticity
+  ReturnMap elastic_response(const Mat3 &F) const
+  {
+    return J2Plasticity{kappa, mu, HUGE_VAL, 0.0}.return_map(F, PlasticState());
+  }
 
   double energy_density(const Mat3 &F) const
   {
-    if (plastic()) {
-      const J2Plasticity elastic{kappa, mu, HUGE_VAL, 0.0};
-      return elastic.return_map(F, PlasticState()).elastic_energy;
-    }
+    if (plastic()) return elastic_response(F).elastic_energy;
     const double J = F.determinant();
     const double volumetric = 0.5 * kappa * (J - 1.0) * (J - 1.0);
     if (model == MaterialModel::LINEAR_VOLUMETRIC) return volumetric;
@@ -46,10 +48,7 @@ struct Material {
   // first Piola-Kirchhoff stress P = d psi / d F; J must be positive
   Mat3 first_piola(const Mat3 &F) const
   {
-    if (plastic()) {
-      const J2Plasticity elastic{kappa, mu, HUGE_VAL, 0.0};
-      return J2Plasticity::first_piola(elastic.return_map(F, PlasticState()), F);
-    }
+    if (plastic()) return J2Plasticity::first_piola(elastic_response(F), F);
     const double J = F.determinant();
     const Mat3 F_invT = F.inverse().transpose();
     Mat3 P = (kappa * J * (J - 1.0)) * F_invT;

@@ -118,6 +118,7 @@ class PairCSPH : public Pair {
  private:
   void allocate();
   void parse_active(const std::string &, int, bool[3]);
+  std::vector<double> offset_scratch;    // SerialSink's partner offsets
   template <bool BONDS, class Sink>
   void scatter(int j, const struct CSPHStencilRow &, const double *stress, int weights_at,
                const double *offsets, Sink &);

@@ -43,11 +43,15 @@ using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
 
 // the whole process's share of a pass: atom->f, the pair's energy and virial
 struct PairCSPH::SerialSink {
-  explicit SerialSink(PairCSPH *owner) : pair(owner), forces(owner->atom->f) {}
+  explicit SerialSink(PairCSPH *owner) :
+      pair(owner), forces(owner->atom->f), offsets(owner->offset_scratch)
+  {
+  }
   PairCSPH *pair;
   double **forces;
-  double increment = 0.0;         // largest |f - I| (adaptive updates)
-  std::vector<double> offsets;    // partner offsets of the particle in the pass
+  double increment = 0.0;          // largest |f - I| (adaptive updates)
+  std::vector<double> &offsets;    // partner offsets of the particle in the pass, kept between
+                                   // steps so that the pass allocates nothing
   void energy(int j, double value);
   void virial(int j, int m, const CSPH::Vec3 &force, const CSPH::Vec3 &separation);
   void inverted(int j, double J);

@@ -211,8 +211,8 @@ namespace Dispersion {
     return symbol;
   }
 
-  // K(k) on the active block: the material part V A(conj gamma, gamma), plus c S delta
-  inline CMat3 stiffness(const Symbol &symbol, const Stencil &st, const Tangent &A, int dim)
+  // the material part V A(conj gamma, gamma) of K(k), on the active block
+  inline CMat3 material_stiffness(const CVec3 &gamma, double volume, const Tangent &A, int dim)
   {
     CMat3 K = CMat3::Zero();
     for (int a = 0; a < dim; a++)
@@ -220,9 +220,16 @@ namespace Dispersion {
         Complex sum = 0.0;
         for (int b = 0; b < dim; b++)
           for (int d = 0; d < dim; d++)
-            sum += A[27 * a + 9 * b + 3 * c + d] * std::conj(symbol.gamma[b]) * symbol.gamma[d];
-        K(a, c) = st.volume * sum;
+            sum += A[27 * a + 9 * b + 3 * c + d] * std::conj(gamma[b]) * gamma[d];
+        K(a, c) = volume * sum;
       }
+    return K;
+  }
+
+  // K(k): the material part plus c S delta
+  inline CMat3 stiffness(const Symbol &symbol, const Stencil &st, const Tangent &A, int dim)
+  {
+    CMat3 K = material_stiffness(symbol.gamma, st.volume, A, dim);
     for (int a = 0; a < dim; a++) K(a, a) += st.hourglass_coefficient * symbol.nonaffine;
     return K;
   }
@@ -230,11 +237,7 @@ namespace Dispersion {
   // The continuum's K for the same tangent: gamma = i k, no hourglass energy
   inline CMat3 continuum_stiffness(const Vec3 &k, const Stencil &st, const Tangent &A, int dim)
   {
-    Symbol exact;
-    exact.gamma = Complex(0.0, 1.0) * k.cast<Complex>();
-    Stencil plain = st;
-    plain.hourglass_coefficient = 0.0;
-    return stiffness(exact, plain, A, dim);
+    return material_stiffness(Complex(0.0, 1.0) * k.cast<Complex>(), st.volume, A, dim);
   }
 
   // frequencies, ascending, of mass rho V = V (density 1); negative for an unstable branch

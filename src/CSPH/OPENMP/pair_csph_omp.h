@@ -28,6 +28,8 @@
 #include "suffix.h"
 #include "thr_omp.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 template <class Base> class PairCSPHOMP : public Base, public ThrOMP {
@@ -44,6 +46,10 @@ template <class Base> class PairCSPHOMP : public Base, public ThrOMP {
 
  private:
   struct ThreadSink;
+  // per thread: partner offsets kept between steps, the first inverted atom and its J
+  std::vector<std::vector<double>> thread_offsets;
+  std::vector<int> inverted_atom;
+  std::vector<double> inverted_J;
 };
 
 }    // namespace LAMMPS_NS

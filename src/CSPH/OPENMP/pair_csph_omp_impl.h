@@ -36,12 +36,15 @@ namespace LAMMPS_NS {
 
 // one thread's share of the pass: its force array, energy and virial
 template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
-  ThreadSink(PairCSPHOMP *owner, ThrData *data) : pair(owner), thr(data), forces(data->get_f()) {}
+  ThreadSink(PairCSPHOMP *owner, ThrData *data, std::vector<double> &scratch) :
+      pair(owner), thr(data), forces(data->get_f()), offsets(scratch)
+  {
+  }
   PairCSPHOMP *pair;
   ThrData *thr;
   double **forces;
   double increment = 0.0;
-  std::vector<double> offsets;
+  std::vector<double> &offsets;
   int inverted_atom = -1;
   double inverted_J = 0.0;
 
@@ -75,12 +78,12 @@ template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
   const int nall = nlocal + this->atom->nghost;
   const int nthreads = this->comm->nthreads;
   const bool hourglass = this->partners->layout().hourglass;
-  std::vector<int> inverted_atom(nthreads, -1);
-  std::vector<double> inverted_J(nthreads, 0.0);
+  thread_offsets.resize(nthreads);
+  inverted_atom.assign(nthreads, -1);
+  inverted_J.assign(nthreads, 0.0);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nlocal, nall, nthreads, hourglass, \
-                                                 inverted_atom, inverted_J)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nlocal, nall, nthreads, hourglass)
 #endif
   {
     int from, to, tid;
@@ -88,7 +91,7 @@ template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, this->eatom, this->vatom, nullptr, thr);
-    ThreadSink sink(this, thr);
+    ThreadSink sink(this, thr, thread_offsets[tid]);
     if (hourglass)
       this->template force_pass<false, false, true>(eflag, from, to, sink);
     else
