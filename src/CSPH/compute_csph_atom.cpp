@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "csph_material.h"
+#include "csph_minimum_image.h"
 #include "csph_stencil.h"
 #include "domain.h"
 #include "error.h"
@@ -178,7 +179,7 @@ double ComputeCSPHAtom::nonaffine(int i, bool midpoint) const
   for (int k = 0; k < partners.n; k++) {
     const int m = partners.index[k];
     double initial[3] = {x0[m][0] - x0[i][0], x0[m][1] - x0[i][1], x0[m][2] - x0[i][2]};
-    domain->minimum_image(FLERR, initial);
+    CSPH::minimum_image(domain, initial);
     const CSPH::Vec3 dX = pair->active_dims().project(CSPH::Vec3::Map(initial));
     const CSPH::Vec3 dx =
         pair->active_dims().project(CSPH::Vec3::Map(x[m]) - CSPH::Vec3::Map(x[i]));

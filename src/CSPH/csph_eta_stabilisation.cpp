@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "csph_hessian.h"
+#include "csph_minimum_image.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
@@ -104,7 +105,7 @@ Vec3 CSPHEtaStabilisation::stabilisation_vector(int j, const CSPHBuiltRow &built
   for (int k = 0; k < built.n; k++) {
     double delta[3];
     for (int d = 0; d < 3; d++) delta[d] = x0[built.index[k]][d] - x0[j][d];
-    domain->minimum_image(FLERR, delta);
+    CSPH::minimum_image(domain, delta);
     initial[k] = active.project(Vec3(delta[0], delta[1], delta[2]));
   }
   const auto nearest = [&](const auto &accept) {

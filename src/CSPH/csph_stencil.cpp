@@ -21,6 +21,7 @@
 #include "comm.h"
 #include "csph_cell_list.h"
 #include "csph_hourglass.h"
+#include "csph_minimum_image.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_csph_partners.h"
@@ -29,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 
 using namespace LAMMPS_NS;
@@ -96,29 +98,38 @@ double *CSPHStencil::values(int j)
 void CSPHStencil::gather(int j, const Source &source, const std::string &command)
 {
   const tagint *tag = atom->tag;
-  const double support = client.support(j);
+  const double reach = client.support(j) * (1.0 - SUPPORT_TIE);
   const bool held_directions = active.count() < 3;
   const Mat3 metric = source.metric ? Mat3(Eigen::Map<const CSPH::RowMajor3>(source.metric[j]))
                                     : Mat3::Identity();
+  const Vec3 search_j = Vec3::Map(source.search[j]);
+  // a candidate whose squared distance is clearly beyond the reach is dropped without its root;
+  // the root decides the others
+  const double clearly_beyond = reach * reach * (1.0 + 1.0e-12);
+  const auto outside = [&](const Vec3 &offset, double &distance) {
+    const double squared = offset.squaredNorm();
+    if (squared > clearly_beyond) return true;
+    distance = std::sqrt(squared);
+    return distance >= reach;
+  };
   inside.clear();
+  double distance = 0.0;
   for (const int k : candidates) {
-    if (tag[k] == tag[j] || !client.member(k)) continue;
+    if (tag[k] == tag[j] || !is_member[k]) continue;
+    // with a metric, partners must also lie within the support in the search positions, so
+    // that any candidate list reaching the support finds the same partners; the cheaper test
+    // comes first
+    if (source.metric && outside(active.project(Vec3::Map(source.search[k]) - search_j), distance))
+      continue;
     double delta[3];
     for (int d = 0; d < 3; d++) delta[d] = source.fit[k][d] - source.fit[j][d];
-    if (source.minimum_image) domain->minimum_image(FLERR, delta);
+    if (source.minimum_image) CSPH::minimum_image(domain, delta);
     const Vec3 offset(delta[0], delta[1], delta[2]);
     const Vec3 fit = active.project(offset);
-    const double distance = active.project(metric * fit).norm();
     // lattice neighbours exactly at the support radius carry no kernel weight but would enter
     // the unweighted moment of the Hessian correction depending on round-off: leave them out
-    if (distance >= support * (1.0 - SUPPORT_TIE)) continue;
-    // with a metric, partners must also lie within the support in the search positions, so
-    // that any candidate list reaching the support finds the same partners
-    if (source.metric &&
-        active.project(Vec3::Map(source.search[k]) - Vec3::Map(source.search[j])).norm() >=
-            support * (1.0 - SUPPORT_TIE))
-      continue;
-    if (held_directions && (offset - fit).norm() > 1.0e-8 * support)
+    if (outside(source.metric ? Vec3(active.project(metric * fit)) : fit, distance)) continue;
+    if (held_directions && (offset - fit).norm() > 1.0e-8 * client.support(j))
       error->one(FLERR,
                  "{}: atoms {} and {} are offset by {} in a held direction: with the "
                  "active keyword the body must be a single line or layer of particles",
@@ -129,35 +140,49 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
   std::sort(inside.begin(), inside.end(), [](const Candidate &a, const Candidate &b) {
     return a.id < b.id || (a.id == b.id && a.index < b.index);
   });
-  int n = 0;
+  found.index.clear();
+  found.fit.clear();
+  found.distance.clear();
   for (size_t c = 0; c < inside.size(); c++) {
     if (c > 0 && inside[c].id == inside[c - 1].id) continue;
     found.index.push_back(inside[c].index);
     found.fit.push_back(inside[c].fit);
     found.distance.push_back(inside[c].distance);
-    n++;
   }
-  found.count[j] = n;
 }
 
 /* ----------------------------------------------------------------------
-   partners and weights of all owned members in the source configuration
+   partners and weights of all owned members in the source configuration,
+   one atom at a time: its candidates (neighbor list row or the bins over
+   the search positions), its partners among them, then its row of weights
 ------------------------------------------------------------------------- */
 
 int CSPHStencil::build(const Source &source, const std::string &command)
 {
-  find_partners(source, command);
+  std::vector<std::array<double, 3>> points;
+  const std::unique_ptr<CSPH::CellList> cells = source.list ? nullptr : bin_search(source, points);
+  is_member.resize(atom->nlocal + atom->nghost);
+  for (size_t i = 0; i < is_member.size(); i++) is_member[i] = client.member(int(i));
   double worst = 1.0;
   tagint worst_atom = 0;
   int poor = 0, kept = 0;
-  for (int j = 0, first = 0; j < atom->nlocal; first += found.count[j], j++) {
+  for (int j = 0; j < atom->nlocal; j++) {
     if (source.only && !source.only[j]) continue;
     if (!client.member(j)) {
       store->set_partners(j, 0, nullptr);
       continue;
     }
+    if (source.list) {
+      const int *neighbors = source.list->firstneigh[j];
+      candidates.resize(source.list->numneigh[j]);
+      for (int c = 0; c < source.list->numneigh[j]; c++) candidates[c] = neighbors[c] & NEIGHMASK;
+    } else {
+      cells->near(points[j], candidates);
+    }
+    gather(j, source, command);
+    store->reserve(int(found.index.size()));
     bool stored = true;
-    const double rcond = store_row(j, first, source, command, source.only != nullptr, stored);
+    const double rcond = store_row(j, source, command, source.only != nullptr, stored);
     if (!stored) {
       source.only[j] = 0;
       kept++;
@@ -170,69 +195,48 @@ int CSPHStencil::build(const Source &source, const std::string &command)
       worst_atom = atom->tag[j];
     }
   }
+  // every process must be able to receive the largest row of any other
+  int mymax = store->capacity(), maxpartner = 0;
+  MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
+  store->reserve(maxpartner);
   warn_ill_conditioned(poor, worst, worst_atom, command);
   store->mark_built();
   return kept;
 }
 
 /* ----------------------------------------------------------------------
-   partners of all owned members among the candidates: neighbor list rows
-   or the bins over the search positions; makes room for them in the store
+   bins of the largest support over the search positions of owned and ghost
+   atoms, for a build without a neighbor list
 ------------------------------------------------------------------------- */
 
-void CSPHStencil::find_partners(const Source &source, const std::string &command)
+std::unique_ptr<CSPH::CellList> CSPHStencil::bin_search(const Source &source,
+                                                        std::vector<std::array<double, 3>> &points)
 {
-  const int nlocal = atom->nlocal;
-  found.count.assign(nlocal, 0);
-  found.index.clear();
-  found.fit.clear();
-  found.distance.clear();
-  std::vector<std::array<double, 3>> points;
-  std::unique_ptr<CSPH::CellList> cells;
-  if (!source.list) {
-    points.resize(nlocal + atom->nghost);
-    for (size_t i = 0; i < points.size(); i++)
-      for (int d = 0; d < 3; d++) points[i][d] = source.search[i][d];
-    const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0,
-                              domain->zperiodic != 0};
-    double bin = 0.0;
-    for (int j = 0; j < nlocal; j++)
-      if (client.member(j)) bin = std::max(bin, client.support(j));
-    cells = std::make_unique<CSPH::CellList>(points, bin > 0.0 ? bin : 1.0, periodic, domain->boxlo,
-                                             domain->boxhi);
-  }
-  int mymax = 0;
-  for (int j = 0; j < nlocal; j++) {
-    if (!client.member(j) || (source.only && !source.only[j])) continue;
-    if (source.list) {
-      const int *neighbors = source.list->firstneigh[j];
-      candidates.resize(source.list->numneigh[j]);
-      for (int c = 0; c < source.list->numneigh[j]; c++) candidates[c] = neighbors[c] & NEIGHMASK;
-    } else {
-      cells->near(points[j], candidates);
-    }
-    gather(j, source, command);
-    mymax = std::max(mymax, found.count[j]);
-  }
-  int maxpartner = 0;
-  MPI_Allreduce(&mymax, &maxpartner, 1, MPI_INT, MPI_MAX, world);
-  store->reserve(maxpartner);
+  points.resize(atom->nlocal + atom->nghost);
+  for (size_t i = 0; i < points.size(); i++)
+    for (int d = 0; d < 3; d++) points[i][d] = source.search[i][d];
+  const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
+  double bin = 0.0;
+  for (int j = 0; j < atom->nlocal; j++)
+    if (client.member(j)) bin = std::max(bin, client.support(j));
+  return std::make_unique<CSPH::CellList>(points, bin > 0.0 ? bin : 1.0, periodic, domain->boxlo,
+                                          domain->boxhi);
 }
 
 /* ----------------------------------------------------------------------
-   weights of owned atom j from its partners found.*[first ...]; returns the
+   weights of owned atom j from the partners just found; returns the
    reciprocal condition number of its correction matrix
 ------------------------------------------------------------------------- */
 
-double CSPHStencil::store_row(int j, int first, const Source &source, const std::string &command,
+double CSPHStencil::store_row(int j, const Source &source, const std::string &command,
                               bool keep_poor, bool &stored)
 {
-  const int n = found.count[j];
+  const int n = int(found.index.size());
   const double support = client.support(j);
   if (n == 0)
     error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command,
                atom->tag[j], support);
-  const int *partners = found.index.data() + first;
+  const int *partners = found.index.data();
   id_scratch.resize(n);
   volume_scratch.resize(n);
   weight_scratch.resize(n);
@@ -242,8 +246,8 @@ double CSPHStencil::store_row(int j, int first, const Source &source, const std:
     volume_scratch[k] = source.volumes[partners[k]];
   }
   const CSPH::GradientFit fit = CSPH::least_squares_gradient(
-      kernel, support, active, n, found.distance.data() + first, found.fit.data() + first,
-      volume_scratch.data(), gradient_scratch.data(), weight_scratch.data());
+      kernel, support, active, n, found.distance.data(), found.fit.data(), volume_scratch.data(),
+      gradient_scratch.data(), weight_scratch.data());
   stored = !(keep_poor && fit.rcond < RCOND_WARN);
   if (!stored) return fit.rcond;
   if (fit.rcond < RCOND_MIN)
@@ -266,11 +270,12 @@ double CSPHStencil::store_row(int j, int first, const Source &source, const std:
   if (rows.eta) {
     const CSPHBuiltRow built{n,
                              partners,
-                             found.fit.data() + first,
-                             found.distance.data() + first,
+                             found.fit.data(),
+                             found.distance.data(),
                              volume_scratch.data(),
                              gradient_scratch.data(),
-                             support};
+                             support,
+                             &command};
     client.eta_weights(j, built, row);
   }
   return fit.rcond;

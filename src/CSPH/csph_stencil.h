@@ -19,7 +19,14 @@
 #include "csph_correction.h"
 #include "csph_plasticity.h"
 
+#include <array>
+#include <memory>
+#include <string>
 #include <vector>
+
+namespace CSPH {
+class CellList;
+}
 
 namespace LAMMPS_NS {
 
@@ -33,6 +40,7 @@ class CSPHBuiltRow {
   const double *volumes;
   const CSPH::Vec3 *gradients;
   double support;
+  const std::string *command;    // the build's command, for error messages
 };
 
 // Where each quantity lives in a partner's row of weights and in a particle's block of values
@@ -137,8 +145,9 @@ class CSPHStencil : protected Pointers {
   };
   std::vector<Candidate> inside;
   std::vector<int> candidates;
-  struct Found {
-    std::vector<int> count, index;
+  std::vector<char> is_member;    // client.member of owned and ghost atoms, during a build
+  struct Found {                  // the partners of the atom being built
+    std::vector<int> index;
     std::vector<CSPH::Vec3> fit;
     std::vector<double> distance;
   } found;
@@ -146,10 +155,10 @@ class CSPHStencil : protected Pointers {
   std::vector<double> volume_scratch, weight_scratch;
   std::vector<CSPH::Vec3> gradient_scratch;
 
-  void find_partners(const Source &, const std::string &command);
+  std::unique_ptr<CSPH::CellList> bin_search(const Source &,
+                                             std::vector<std::array<double, 3>> &points);
   void gather(int j, const Source &, const std::string &command);
-  double store_row(int j, int first, const Source &, const std::string &command, bool keep_poor,
-                   bool &stored);
+  double store_row(int j, const Source &, const std::string &command, bool keep_poor, bool &stored);
   void warn_ill_conditioned(int, double, tagint, const std::string &command) const;
 };
 

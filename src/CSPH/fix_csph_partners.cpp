@@ -22,10 +22,30 @@
 #include "error.h"
 #include "memory.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   widens the rows of a 2-d array of Memory::create from `width` to `wider`
+   values in place: the block grows by realloc, so no second copy of it is
+   ever resident, and its first `nrows` rows move, last first, to their new
+   offsets
+------------------------------------------------------------------------- */
+
+template <typename T>
+static void widen_rows(Memory *memory, T **&array, int nmax, int nrows, int width, int wider,
+                       const char *name)
+{
+  T *data = array ? array[0] : nullptr;
+  data = static_cast<T *>(memory->srealloc(data, sizeof(T) * bigint(nmax) * wider, name));
+  for (int i = nrows - 1; i > 0; i--)
+    std::memmove(data + bigint(i) * wider, data + bigint(i) * width, sizeof(T) * width);
+  array = static_cast<T **>(memory->srealloc(array, sizeof(T *) * nmax, name));
+  for (int i = 0; i < nmax; i++) array[i] = data + bigint(i) * wider;
+}
 
 /* ---------------------------------------------------------------------- */
 
@@ -110,20 +130,10 @@ void FixCSPHPartners::reallocate(int nmax, int newmax)
     memory->grow(weight, nmax, nweight * maxpartner, "csph/partners:weight");
     return;
   }
-  // the second index changes: copy row by row into fresh arrays
-  tagint **new_partner;
-  double **new_weight;
-  memory->create(new_partner, nmax, newmax, "csph/partners:partner");
-  memory->create(new_weight, nmax, nweight * newmax, "csph/partners:weight");
-  const int nold = partner ? atom->nlocal : 0;
-  for (int i = 0; i < nold && i < nmax; i++) {
-    std::memcpy(new_partner[i], partner[i], sizeof(tagint) * npartner[i]);
-    std::memcpy(new_weight[i], weight[i], sizeof(double) * nweight * npartner[i]);
-  }
-  memory->destroy(partner);
-  memory->destroy(weight);
-  partner = new_partner;
-  weight = new_weight;
+  const int nold = partner ? std::min(atom->nlocal, nmax) : 0;
+  widen_rows(memory, partner, nmax, nold, maxpartner, newmax, "csph/partners:partner");
+  widen_rows(memory, weight, nmax, nold, nweight * maxpartner, nweight * newmax,
+             "csph/partners:weight");
   maxpartner = newmax;
   update_exchange_size();
 }

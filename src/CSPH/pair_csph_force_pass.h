@@ -34,6 +34,7 @@
 #include "csph_material.h"
 #include "csph_stencil.h"
 
+#include <type_traits>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -69,9 +70,13 @@ inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, in
 {
   const CSPH::Vec3 moving = active.project(CSPH::Vec3::Ones());
   const CSPH::Vec3 xj = CSPH::Vec3::Map(x[j]);
+  // the rows of x are contiguous (Memory::create): indexing from the first one saves a
+  // dependent pointer load per partner
+  const double *positions = x[0];
   CSPH::Mat3 f = active.held_identity();
   for (int k = 0; k < row.n; k++) {
-    const CSPH::Vec3 offset = (CSPH::Vec3::Map(x[row.index[k]]) - xj).cwiseProduct(moving);
+    const CSPH::Vec3 offset =
+        (CSPH::Vec3::Map(positions + 3 * row.index[k]) - xj).cwiseProduct(moving);
     if (KEEP) CSPH::Vec3::Map(offsets + 3 * k) = offset;
     f.noalias() += offset * CSPH::Vec3::Map(row.gradient(k) + weights_at).transpose();
   }
@@ -181,22 +186,31 @@ void PairCSPH::scatter(int j, const CSPHStencil::Row &row, const double *stress_
                        int weights_at, const double *offsets, double bond_scale, Sink &sink)
 {
   double **x = atom->x;
-  double **f = sink.forces;
-  const bool tally_virial = vflag_global || vflag_atom;
+  // contiguous rows, as in gradient_of; a thread's forces are rows of atom->f too
+  double *forces = sink.forces[0];
   const int bond_at = partners->layout().hourglass_weight();
   // a copy, so that the writes to f cannot make the compiler reload it; j's share is summed
   // in registers and written once
   const CSPH::Mat3 stress = Eigen::Map<const CSPH::Mat3>(stress_values);
   CSPH::Vec3 on_j = CSPH::Vec3::Zero();
-  for (int k = 0; k < row.n; k++) {
-    const int m = row.index[k];
-    CSPH::Vec3 force = stress * CSPH::Vec3::Map(row.gradient(k) + weights_at);
-    if (BONDS) force += (bond_scale * row.weight(k, bond_at)) * CSPH::Vec3::Map(offsets + 3 * k);
-    for (int d = 0; d < 3; d++) f[m][d] -= force[d];
-    on_j += force;
-    if (tally_virial) sink.virial(j, m, force, CSPH::Vec3::Map(x[j]) - CSPH::Vec3::Map(x[m]));
-  }
-  for (int d = 0; d < 3; d++) f[j][d] += on_j[d];
+  // one loop with the virial and one without: the call to the sink in the first would
+  // otherwise keep j's share in memory
+  const auto each_partner = [&](auto tally_virial) {
+    for (int k = 0; k < row.n; k++) {
+      const int m = row.index[k];
+      CSPH::Vec3 force = stress * CSPH::Vec3::Map(row.gradient(k) + weights_at);
+      if (BONDS) force += (bond_scale * row.weight(k, bond_at)) * CSPH::Vec3::Map(offsets + 3 * k);
+      for (int d = 0; d < 3; d++) forces[3 * m + d] -= force[d];
+      on_j += force;
+      if constexpr (decltype(tally_virial)::value)
+        sink.virial(j, m, force, CSPH::Vec3::Map(x[j]) - CSPH::Vec3::Map(x[m]));
+    }
+  };
+  if (vflag_global || vflag_atom)
+    each_partner(std::true_type());
+  else
+    each_partner(std::false_type());
+  for (int d = 0; d < 3; d++) forces[3 * j + d] += on_j[d];
 }
 
 }    // namespace LAMMPS_NS

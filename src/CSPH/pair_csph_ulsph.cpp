@@ -200,19 +200,21 @@ void PairCSPHULSPH::eta_weights(int j, const CSPHBuiltRow &built, double *row)
 {
   const CSPHLayout &rows = partners->layout();
   eta_form->weights(j, built, row, rows.per_partner(), rows.eta_weights(),
-                    partners->values(j) + rows.history_values(), command());
+                    partners->values(j) + rows.history_values(), *built.command);
 }
 
 /* ----------------------------------------------------------------------
-   the direct form rebuilds rarely (only distorted stencils), and updates
-   rarer than a typical reneighboring (every 10 steps or so) also need their
-   candidates seldom: both build their list only when they rebuild; a support
-   scaled with J may outgrow any list, so that case bins the atoms instead
+   the direct form rebuilds rarely (only distorted stencils, unless
+   distortion is 0), and updates rarer than a typical reneighboring (every 10
+   steps or so) also need their candidates seldom: both build their list only
+   when they rebuild; a support scaled with J may outgrow any list, so that
+   case bins the atoms instead
 ------------------------------------------------------------------------- */
 
 bool PairCSPHULSPH::occasional_list() const
 {
-  return !incremental || update_every == 0 || update_every >= 10;
+  const bool every_row = incremental || distortion == 0.0;
+  return !every_row || update_every == 0 || update_every >= 10;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -163,6 +163,41 @@ TEST_F(ULSPH, DirectFormRebuildsDistortedStencilsOnly)
     EXPECT_EQ(partners_of(centre + 2), 18); // X = (5, 3, 3), stretched in x
 }
 
+// a rebuilt row with more partners than any before widens the store in place
+// mid-build: the rows kept and those rebuilt before it stay intact, so F stays
+// exact on both sides of a squeezed half
+TEST_F(ULSPH, WiderRowsKeepTheOtherRows)
+{
+    make_block(11, 7, 7, 0.0);
+    commands({"pair_style csph/ulsph update 1 distortion 0.2", NEOHOOKEAN, "run 0 post no"});
+    Mat3 squeezed  = Mat3::Identity();
+    squeezed(0, 0) = 0.7; // |ln 0.7| = 0.36 > 0.2
+    set_positions([&](const Vec3 &X) -> Vec3 {
+        return Vec3(X[0] <= 5.0 ? X[0] : 5.0 + 0.7 * (X[0] - 5.0), X[1], X[2]);
+    });
+    command("run 1 post no");
+    EXPECT_GT(counter("rebuilt_rows"), 0.0);
+    double **state = peratom("F J partners");
+    int plain = 0, widened = 0;
+    for (int i = 0; i < nlocal(); i++) {
+        const Vec3 X = reference(i);
+        // stencils that lie wholly on one side of X = 5
+        const bool left = X[0] <= 2.5, right = X[0] >= 8.5;
+        if (!left && !right) continue;
+        const Mat3 expected = left ? Mat3(Mat3::Identity()) : squeezed;
+        double worst        = 0.0;
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                worst = std::max(worst, std::abs(state[i][3 * a + b] - expected(a, b)));
+        EXPECT_LT(worst, 1.0e-12) << "atom at X = " << X.transpose();
+        const bool interior = X[1] >= 2.0 && X[1] <= 4.0 && X[2] >= 2.0 && X[2] <= 4.0;
+        if (interior && left && X[0] >= 1.0) plain += int(state[i][10]) == 26;
+        if (interior && right && X[0] <= 9.5) widened += int(state[i][10]) > 26;
+    }
+    EXPECT_EQ(plain, 2 * 9);
+    EXPECT_EQ(widened, 9);
+}
+
 // between updates the forces are minus the gradient of the energy (strain and
 // hourglass)
 TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
