@@ -37,7 +37,12 @@ FORMULATIONS = formulations(ETA_3D)
 # run its eta form only where it is affordable: fix csph/dt gives it a 4 eta times smaller
 # step (its 1-D zig-zag frequency), 4 times at eta = 1
 CYLINDER_FORMS = [f for f in FORMULATIONS if f[0] in ("TL0", "TL", "UL3", "UL20", "PSUL3")]
-PERFORMANCE_FORMS = CYLINDER_FORMS
+# the performance scene adds the updates that rebuild every row (distortion 0), so that the
+# cost of a rebuild shows, and the paper's standard form
+PERFORMANCE_FORMS = CYLINDER_FORMS + [
+    ("UL3 d0", "csph/ulsph update 3 distortion 0"), ("UL20 d0", "csph/ulsph update 20 distortion 0"),
+    ("PUL3", dict(FORMULATIONS)["PUL3"]), ("PUL20", dict(FORMULATIONS)["PUL20"]),
+    ("PSUL20", dict(FORMULATIONS)["PSUL20"])]
 MACHDYN = [("MACHDYN hg0", 0.0), ("MACHDYN hg10", 10.0)]
 
 # bar parameter set A: L = 1 m, c = 500 m/s, v0 = 5 m/s
@@ -491,8 +496,15 @@ def performance(runner, quick, info):
         ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
         ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
         ("PSUL3 / TL", per_step("PSUL3") / tl, "<= 2", per_step("PSUL3") / tl <= 2.0),
+        ("PSUL20 / TL", per_step("PSUL20") / tl, "<= 1.3", per_step("PSUL20") / tl <= 1.3),
         ("UL3 / TL", per_step("UL3") / tl, "<= 2", per_step("UL3") / tl <= 2.0),
         ("UL20 / TL", per_step("UL20") / tl, "<= 1.3", per_step("UL20") / tl <= 1.3),
+        ("UL3 d0 / TL (every row rebuilt)", per_step("UL3 d0") / tl, "<= 2",
+         per_step("UL3 d0") / tl <= 2.0),
+        ("UL20 d0 / TL (every row rebuilt)", per_step("UL20 d0") / tl, "<= 1.3",
+         per_step("UL20 d0") / tl <= 1.3),
+        ("PUL3 / TL", per_step("PUL3") / tl, "<= 2", per_step("PUL3") / tl <= 2.0),
+        ("PUL20 / TL", per_step("PUL20") / tl, "<= 1.3", per_step("PUL20") / tl <= 1.3),
         ("2 ranks / 1 rank speed-up (TL)", speedup, ">= 1.8", speedup >= 1.8),
         ("2 OpenMP threads / 1 thread speed-up (TL, csph/tlsph/omp)", threaded, ">= 1.8",
          threaded >= 1.8),

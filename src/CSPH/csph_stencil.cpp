@@ -328,7 +328,8 @@ void CSPHStencil::refresh_indices(const std::string &command)
                    "{}: partner {} of atom {} is missing at step {}: it was deleted, or the "
                    "body deformed beyond the ghost cutoff {}; raise it with comm_modify cutoff",
                    command, ids[k], atom->tag[j], update->ntimestep, comm->get_comm_cutoff());
-      index[offset[j] + k] = domain->closest_image(j, m);
+      // most partners have no other image here: the position test is for those that do
+      index[offset[j] + k] = atom->sametag[m] < 0 ? m : domain->closest_image(j, m);
     }
   }
 }
