@@ -64,22 +64,32 @@ struct PairCSPH::SerialSink {
    partner) for the scatter
 ------------------------------------------------------------------------- */
 
+template <bool KEEP, bool PROJECT>
+inline void add_offsets_times_weights(const CSPHStencilRow &row, const double *positions,
+                                      const CSPH::Vec3 &xj, int weights_at,
+                                      const CSPH::Vec3 &moving, double *offsets, CSPH::Mat3 &f)
+{
+  for (int k = 0; k < row.n; k++) {
+    CSPH::Vec3 offset = CSPH::Vec3::Map(positions + 3 * row.index[k]) - xj;
+    if (PROJECT) offset = offset.cwiseProduct(moving);
+    if (KEEP) CSPH::Vec3::Map(offsets + 3 * k) = offset;
+    f.noalias() += offset * CSPH::Vec3::Map(row.gradient(k) + weights_at).transpose();
+  }
+}
+
 template <bool KEEP>
 inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
                               const CSPH::ActiveDims &active, double *offsets)
 {
   const CSPH::Vec3 moving = active.project(CSPH::Vec3::Ones());
   const CSPH::Vec3 xj = CSPH::Vec3::Map(x[j]);
-  // the rows of x are contiguous (Memory::create): indexing from the first one saves a
-  // dependent pointer load per partner
-  const double *positions = x[0];
   CSPH::Mat3 f = active.held_identity();
-  for (int k = 0; k < row.n; k++) {
-    const CSPH::Vec3 offset =
-        (CSPH::Vec3::Map(positions + 3 * row.index[k]) - xj).cwiseProduct(moving);
-    if (KEEP) CSPH::Vec3::Map(offsets + 3 * k) = offset;
-    f.noalias() += offset * CSPH::Vec3::Map(row.gradient(k) + weights_at).transpose();
-  }
+  // the rows of x are contiguous (Memory::create): indexing from the first one saves a
+  // dependent pointer load per partner; a 3-d body needs no projection of the offsets
+  if (active.count() == 3)
+    add_offsets_times_weights<KEEP, false>(row, x[0], xj, weights_at, moving, offsets, f);
+  else
+    add_offsets_times_weights<KEEP, true>(row, x[0], xj, weights_at, moving, offsets, f);
   return f;
 }
 
