@@ -25,14 +25,13 @@
 #include "error.h"
 #include "memory.h"
 #include "pair.h"
+#include "pair_csph_force_pass.h"
 
 #include <cmath>
 
 using namespace LAMMPS_NS;
 using CSPH::Mat3;
 using CSPH::Vec3;
-using MapRow = Eigen::Map<CSPH::RowMajor3>;
-using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
 
 /* ---------------------------------------------------------------------- */
 
@@ -66,7 +65,7 @@ void CSPHEtaStabilisation::grow()
    stabilised weights w_jk = g_jk + eta Hhat_jk h and s_jk = g_jk . h
 ------------------------------------------------------------------------- */
 
-void CSPHEtaStabilisation::weights(int j, const CSPHBuiltRow &built, double *row, int stride,
+void CSPHEtaStabilisation::weights(int j, const CSPHBuiltRow &built, double *row, int capacity,
                                    int at, const double *history, const std::string &command)
 {
   const Vec3 h = stabilisation_vector(j, built, history, command);
@@ -80,8 +79,8 @@ void CSPHEtaStabilisation::weights(int j, const CSPHBuiltRow &built, double *row
   for (int k = 0; k < built.n; k++) {
     const CSPH::StabilisedWeights sw =
         CSPH::stabilised_weights(built.gradients[k], hessian_scratch[k], h, eta);
-    for (int d = 0; d < 3; d++) row[stride * k + at + d] = sw.w[d];
-    row[stride * k + at + 3] = sw.s;
+    for (int d = 0; d < 3; d++) row[(at + d) * capacity + k] = sw.w[d];
+    row[(at + 3) * capacity + k] = sw.s;
   }
 }
 
@@ -147,17 +146,9 @@ Vec3 CSPHEtaStabilisation::stabilisation_vector(int j, const CSPHBuiltRow &built
 void CSPHEtaStabilisation::standard_gradients(Pair *pair, const CSPHStencil &stencil)
 {
   grow();
-  double **x = atom->x;
-  const Vec3 moving = active.project(Vec3::Ones());
-  for (int l = 0; l < atom->nlocal; l++) {
-    const CSPHStencil::Row row = stencil.row(l);
-    Mat3 f = active.held_identity();
-    for (int k = 0; k < row.n; k++) {
-      const Vec3 offset = (Vec3::Map(x[row.index[k]]) - Vec3::Map(x[l])).cwiseProduct(moving);
-      f.noalias() += offset * Vec3::Map(row.gradient(k)).transpose();
-    }
-    MapRow{fstd[l]} = f;
-  }
+  for (int l = 0; l < atom->nlocal; l++)
+    MapRow{fstd[l]} =
+        gradient_of<false>(stencil.row(l), atom->x, l, CSPHLayout::GRADIENT, active, nullptr);
   comm->forward_comm(pair, 9);
   for (int i = 0; i < atom->nlocal + atom->nghost; i++) MapRow(qsum[i]).setZero();
 }

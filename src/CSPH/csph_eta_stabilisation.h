@@ -34,10 +34,10 @@ class CSPHEtaStabilisation : protected Pointers {
   double hscale;       // h = hscale * support/2 per active direction
   bool local_frame;    // h in each particle's reference partner frame, turned with F_r
 
-  // at a rebuild: the weights w_jk (3) and s_jk (1) of owned atom j at `at` in each partner's
-  // row; history is its F_r (row-major)
-  void weights(int j, const CSPHBuiltRow &, double *row, int stride, int at, const double *history,
-               const std::string &command);
+  // at a rebuild: the weights w_jk (3) and s_jk (1) of owned atom j into the planes at `at` of
+  // its row (planes of `capacity` values); history is its F_r (row-major)
+  void weights(int j, const CSPHBuiltRow &, double *row, int capacity, int at,
+               const double *history, const std::string &command);
 
   // per step, before the force pass: fstd of the owned atoms (and their ghosts, through
   // pair->forward_comm), and Q set to zero

@@ -65,7 +65,7 @@ void CSPHStencil::set_layout(const CSPHLayout &layout)
 
 CSPHStencil::Row CSPHStencil::row(int j) const
 {
-  return {store->count(j), index.data() + offset[j], store->weights(j), rows.per_partner()};
+  return {store->count(j), index.data() + offset[j], store->weights(j), store->capacity()};
 }
 
 int CSPHStencil::count(int j) const
@@ -258,13 +258,14 @@ double CSPHStencil::store_row(int j, const Source &source, const std::string &co
                "keyword for a 1-D or 2-D body",
                command, atom->tag[j], fit.rcond, n, support);
   double *row = store->set_partners(j, n, id_scratch.data());
-  const int stride = rows.per_partner();
+  const int capacity = store->capacity();
   for (int k = 0; k < n; k++)
-    for (int d = 0; d < 3; d++) row[stride * k + CSPHLayout::GRADIENT + d] = gradient_scratch[k][d];
+    for (int d = 0; d < 3; d++)
+      row[(CSPHLayout::GRADIENT + d) * capacity + k] = gradient_scratch[k][d];
   if (rows.hourglass) {
     const double c = CSPH::hourglass_coefficient(client.hourglass_stiffness(j), source.volumes[j],
                                                  fit.moment, active.count());
-    for (int k = 0; k < n; k++) row[stride * k + rows.hourglass_weight()] = c * weight_scratch[k];
+    for (int k = 0; k < n; k++) row[rows.hourglass_weight() * capacity + k] = c * weight_scratch[k];
     Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = c * fit.moment;
   }
   if (rows.eta) {

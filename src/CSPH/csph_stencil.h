@@ -74,10 +74,15 @@ struct CSPHLayout {
 struct CSPHStencilRow {
   int n;
   const int *index;
-  const double *weights;    // n groups of `stride` weights, see CSPHLayout
-  int stride;
-  const double *gradient(int k) const { return weights + stride * k; }
-  double weight(int k, int at) const { return weights[stride * k + at]; }
+  const double *weights;    // planes of `capacity` values, one per weight, see CSPHLayout
+  int capacity;
+  // weight `at` of every partner, contiguous
+  const double *plane(int at) const { return weights + at * capacity; }
+  double weight(int k, int at) const { return weights[at * capacity + k]; }
+  CSPH::Vec3 gradient(int k, int at = CSPHLayout::GRADIENT) const
+  {
+    return {weight(k, at), weight(k, at + 1), weight(k, at + 2)};
+  }
 };
 
 // What a pair style tells the stencil about its particles
@@ -87,7 +92,8 @@ class CSPHStencilClient {
   virtual bool member(int i) const = 0;                   // atom i is part of the body
   virtual double support(int j) const = 0;                // support radius of owned atom j
   virtual double hourglass_stiffness(int j) const = 0;    // alpha times its modulus
-  // the paper's stabilised weights of owned atom j (CSPHLayout::eta) into its row
+  // the paper's stabilised weights of owned atom j (CSPHLayout::eta) into its row (planes of
+  // the store's capacity)
   virtual void eta_weights(int, const CSPHBuiltRow &, double *) const {}
 };
 

@@ -29,22 +29,26 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 /* ----------------------------------------------------------------------
-   widens the rows of a 2-d array of Memory::create from `width` to `wider`
-   values in place: the block grows by realloc, so no second copy of it is
-   ever resident, and its first `nrows` rows move, last first, to their new
-   offsets
+   widens the rows of a 2-d array of Memory::create, each `planes` blocks of
+   `width` values, to blocks of `wider` values in place: the array grows by
+   realloc, so no second copy of it is ever resident, and the blocks of its
+   first `nrows` rows move, last first, to their new offsets
 ------------------------------------------------------------------------- */
 
 template <typename T>
-static void widen_rows(Memory *memory, T **&array, int nmax, int nrows, int width, int wider,
-                       const char *name)
+static void widen_rows(Memory *memory, T **&array, int nmax, int nrows, int planes, int width,
+                       int wider, const char *name)
 {
   T *data = array ? array[0] : nullptr;
-  data = static_cast<T *>(memory->srealloc(data, sizeof(T) * bigint(nmax) * wider, name));
-  for (int i = nrows - 1; i > 0; i--)
-    std::memmove(data + bigint(i) * wider, data + bigint(i) * width, sizeof(T) * width);
+  const bigint row = bigint(planes) * width, wider_row = bigint(planes) * wider;
+  data = static_cast<T *>(memory->srealloc(data, sizeof(T) * nmax * wider_row, name));
+  for (bigint i = nrows - 1; i >= 0; i--)
+    for (int p = planes - 1; p >= 0; p--) {
+      if (i == 0 && p == 0) continue;
+      std::memmove(data + i * wider_row + p * wider, data + i * row + p * width, sizeof(T) * width);
+    }
   array = static_cast<T **>(memory->srealloc(array, sizeof(T *) * nmax, name));
-  for (int i = 0; i < nmax; i++) array[i] = data + bigint(i) * wider;
+  for (int i = 0; i < nmax; i++) array[i] = data + i * wider_row;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -131,9 +135,8 @@ void FixCSPHPartners::reallocate(int nmax, int newmax)
     return;
   }
   const int nold = partner ? std::min(atom->nlocal, nmax) : 0;
-  widen_rows(memory, partner, nmax, nold, maxpartner, newmax, "csph/partners:partner");
-  widen_rows(memory, weight, nmax, nold, nweight * maxpartner, nweight * newmax,
-             "csph/partners:weight");
+  widen_rows(memory, partner, nmax, nold, 1, maxpartner, newmax, "csph/partners:partner");
+  widen_rows(memory, weight, nmax, nold, nweight, maxpartner, newmax, "csph/partners:weight");
   maxpartner = newmax;
   update_exchange_size();
 }
@@ -151,7 +154,7 @@ void FixCSPHPartners::copy_arrays(int i, int j, int /*delflag*/)
 {
   npartner[j] = npartner[i];
   std::memcpy(partner[j], partner[i], sizeof(tagint) * npartner[i]);
-  std::memcpy(weight[j], weight[i], sizeof(double) * nweight * npartner[i]);
+  std::memcpy(weight[j], weight[i], sizeof(double) * nweight * maxpartner);
   if (nvalue) std::memcpy(value[j], value[i], sizeof(double) * nvalue);
 }
 
@@ -187,7 +190,7 @@ int FixCSPHPartners::pack_record(int i, double *buf)
   buf[m++] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
-    for (int w = 0; w < nweight; w++) buf[m++] = weight[i][nweight * k + w];
+    for (int w = 0; w < nweight; w++) buf[m++] = weight[i][w * maxpartner + k];
   }
   for (int c = 0; c < nvalue; c++) buf[m++] = value[i][c];
   return m;
@@ -204,7 +207,7 @@ int FixCSPHPartners::unpack_record(int i, const double *buf)
                atom->tag[i], npartner[i], maxpartner);
   for (int k = 0; k < npartner[i]; k++) {
     partner[i][k] = (tagint) ubuf(buf[m++]).i;
-    for (int w = 0; w < nweight; w++) weight[i][nweight * k + w] = buf[m++];
+    for (int w = 0; w < nweight; w++) weight[i][w * maxpartner + k] = buf[m++];
   }
   for (int c = 0; c < nvalue; c++) value[i][c] = buf[m++];
   return m;

@@ -24,10 +24,12 @@ FixStyle(CSPH/PARTNERS,FixCSPHPartners);
 
 namespace LAMMPS_NS {
 
-// Internal store of each particle's partners (by atom ID), a row of weights per partner and a
-// block of values per particle. Created by the CSPH pair styles; carries the data through
-// migration and restart. It knows nothing about what the numbers mean: CSPHStencil (the only
-// writer) defines the layout.
+// Internal store of each particle's partners (by atom ID), their weights and a block of values
+// per particle. Created by the CSPH pair styles; carries the data through migration and
+// restart. The weights of a particle are planes: weight w of partner k is at w * capacity() +
+// k, so that a pass over the partners reads each weight from one contiguous array. It knows
+// nothing about what the numbers mean: CSPHStencil (the only writer) defines them. Records for
+// migration and restart list each partner's ID and weights together.
 class FixCSPHPartners : public Fix {
  public:
   FixCSPHPartners(class LAMMPS *, int, char **);
@@ -68,7 +70,7 @@ class FixCSPHPartners : public Fix {
  private:
   int *npartner;       // partners of each owned atom
   tagint **partner;    // their atom IDs, ascending
-  double **weight;     // nweight weights per partner
+  double **weight;     // nweight planes of maxpartner values per atom
   double **value;      // nvalue values per atom
   int built;
   int maxpartner;

@@ -58,38 +58,62 @@ struct PairCSPH::SerialSink {
   void inverted(int j, double J);
 };
 
+// The loops over partners take two partners at a time, one in each lane of a 2-vector: the
+// weights of a row are planes (FixCSPHPartners), so a pair of them loads at once. Each lane sums
+// its own partners, and the two sums meet at the end; the order is fixed by the row, so the sums
+// are the same on any number of processes and threads.
+using Lanes = Eigen::Array2d;
+
+// values k and k + 1 of a plane; past the last partner, 0
+inline Lanes lanes(const double *plane, int k, bool both)
+{
+  return both ? Lanes(Eigen::Map<const Lanes>(plane + k)) : Lanes(plane[k], 0.0);
+}
+
+// the partner offsets of a pass: planes of d_x, d_y, d_z, with room for a second lane past the
+// last partner
+inline int offset_plane(const CSPHStencil::Row &row)
+{
+  return row.capacity + 1;
+}
+
 /* ----------------------------------------------------------------------
    f_j = sum_k d_k (x) g_jk with d_k = x_k - x_j in the active directions and
-   the identity in held ones; with KEEP the d_k are kept in `offsets` (3 per
-   partner) for the scatter
+   the identity in held ones; with KEEP the d_k are kept in `offsets` (planes
+   of offset_plane(row) values) for the scatter
 ------------------------------------------------------------------------- */
-
-template <bool KEEP, bool PROJECT>
-inline void add_offsets_times_weights(const CSPHStencilRow &row, const double *positions,
-                                      const CSPH::Vec3 &xj, int weights_at,
-                                      const CSPH::Vec3 &moving, double *offsets, CSPH::Mat3 &f)
-{
-  for (int k = 0; k < row.n; k++) {
-    CSPH::Vec3 offset = CSPH::Vec3::Map(positions + 3 * row.index[k]) - xj;
-    if (PROJECT) offset = offset.cwiseProduct(moving);
-    if (KEEP) CSPH::Vec3::Map(offsets + 3 * k) = offset;
-    f.noalias() += offset * CSPH::Vec3::Map(row.gradient(k) + weights_at).transpose();
-  }
-}
 
 template <bool KEEP>
 inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
                               const CSPH::ActiveDims &active, double *offsets)
 {
   const CSPH::Vec3 moving = active.project(CSPH::Vec3::Ones());
-  const CSPH::Vec3 xj = CSPH::Vec3::Map(x[j]);
-  CSPH::Mat3 f = active.held_identity();
   // the rows of x are contiguous (Memory::create): indexing from the first one saves a
-  // dependent pointer load per partner; a 3-d body needs no projection of the offsets
-  if (active.count() == 3)
-    add_offsets_times_weights<KEEP, false>(row, x[0], xj, weights_at, moving, offsets, f);
-  else
-    add_offsets_times_weights<KEEP, true>(row, x[0], xj, weights_at, moving, offsets, f);
+  // dependent pointer load per partner
+  const double *positions = x[0];
+  const double *xj = x[j];
+  const double *g[3] = {row.plane(weights_at), row.plane(weights_at + 1),
+                        row.plane(weights_at + 2)};
+  const int stride = offset_plane(row);
+  Lanes sum[3][3];
+  for (auto &line : sum)
+    for (auto &value : line) value.setZero();
+  for (int k = 0; k < row.n; k += 2) {
+    const bool both = k + 1 < row.n;
+    const double *xa = positions + 3 * row.index[k];
+    const double *xb = both ? positions + 3 * row.index[k + 1] : xa;
+    Lanes d[3], w[3];
+    for (int a = 0; a < 3; a++) {
+      d[a] = (Lanes(xa[a], xb[a]) - xj[a]) * moving[a];
+      if (KEEP) Eigen::Map<Lanes>(offsets + a * stride + k) = d[a];
+      w[a] = lanes(g[a], k, both);
+    }
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) sum[a][b] += d[a] * w[b];
+  }
+  CSPH::Mat3 f = active.held_identity();
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) f(a, b) += sum[a][b].sum();
   return f;
 }
 
@@ -97,11 +121,14 @@ inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, in
    sum_k c w_k |d_k|^2, for the hourglass energy
 ------------------------------------------------------------------------- */
 
-inline double scaled_squares(const CSPHStencil::Row &row, int at, const double *offset_values)
+inline double scaled_squares(const CSPHStencil::Row &row, int at, const double *offsets)
 {
+  const int stride = offset_plane(row);
   double sum = 0.0;
-  for (int k = 0; k < row.n; k++)
-    sum += row.weight(k, at) * CSPH::Vec3::Map(offset_values + 3 * k).squaredNorm();
+  for (int k = 0; k < row.n; k++) {
+    const double dx = offsets[k], dy = offsets[stride + k], dz = offsets[2 * stride + k];
+    sum += row.weight(k, at) * (dx * dx + dy * dy + dz * dz);
+  }
   return sum;
 }
 
@@ -137,7 +164,7 @@ void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
   std::vector<double> &offsets = sink.offsets;
   // sized once per pass: resizing per particle writes the vector's header, which the threads'
   // scratch vectors share a cache line with
-  if (HOURGLASS) offsets.resize(3 * std::max(partners->capacity(), 1));
+  if (HOURGLASS) offsets.resize(3 * (partners->capacity() + 1));
 
   for (int j = from; j < to; j++) {
     const CSPHStencil::Row row = partners->row(j);
@@ -199,28 +226,52 @@ void PairCSPH::scatter(int j, const CSPHStencil::Row &row, const double *stress_
   // contiguous rows, as in gradient_of; a thread's forces are rows of atom->f too
   double *forces = sink.forces[0];
   const int bond_at = partners->layout().hourglass_weight();
-  // a copy, so that the writes to f cannot make the compiler reload it; j's share is summed
-  // in registers and written once
-  const CSPH::Mat3 stress = Eigen::Map<const CSPH::Mat3>(stress_values);
-  CSPH::Vec3 on_j = CSPH::Vec3::Zero();
+  const double *S = stress_values;    // column-major
+  const double s00 = S[0], s10 = S[1], s20 = S[2], s01 = S[3], s11 = S[4], s21 = S[5], s02 = S[6],
+               s12 = S[7], s22 = S[8];
+  const double *g[3] = {row.plane(weights_at), row.plane(weights_at + 1),
+                        row.plane(weights_at + 2)};
+  const double *bonds = BONDS ? row.plane(bond_at) : nullptr;
+  const int stride = offset_plane(row);
+  // j's share, summed in registers and written once
+  Lanes on_x = Lanes::Zero(), on_y = Lanes::Zero(), on_z = Lanes::Zero();
   // one loop with the virial and one without: the call to the sink in the first would
   // otherwise keep j's share in memory
-  const auto each_partner = [&](auto tally_virial) {
-    for (int k = 0; k < row.n; k++) {
-      const int m = row.index[k];
-      CSPH::Vec3 force = stress * CSPH::Vec3::Map(row.gradient(k) + weights_at);
-      if (BONDS) force += (bond_scale * row.weight(k, bond_at)) * CSPH::Vec3::Map(offsets + 3 * k);
-      for (int d = 0; d < 3; d++) forces[3 * m + d] -= force[d];
-      on_j += force;
+  const auto each_pair = [&](auto tally_virial) {
+    const auto apply = [&](int m, double fx, double fy, double fz) {
+      forces[3 * m] -= fx;
+      forces[3 * m + 1] -= fy;
+      forces[3 * m + 2] -= fz;
       if constexpr (decltype(tally_virial)::value)
-        sink.virial(j, m, force, CSPH::Vec3::Map(x[j]) - CSPH::Vec3::Map(x[m]));
+        sink.virial(j, m, CSPH::Vec3(fx, fy, fz), CSPH::Vec3::Map(x[j]) - CSPH::Vec3::Map(x[m]));
+    };
+    for (int k = 0; k < row.n; k += 2) {
+      const bool both = k + 1 < row.n;
+      const Lanes g0 = lanes(g[0], k, both), g1 = lanes(g[1], k, both), g2 = lanes(g[2], k, both);
+      Lanes fx = s00 * g0 + s01 * g1 + s02 * g2;
+      Lanes fy = s10 * g0 + s11 * g1 + s12 * g2;
+      Lanes fz = s20 * g0 + s21 * g1 + s22 * g2;
+      if (BONDS) {
+        // the second lane's offsets past the last partner are finite, its weight 0
+        const Lanes c = bond_scale * lanes(bonds, k, both);
+        fx += c * Eigen::Map<const Lanes>(offsets + k);
+        fy += c * Eigen::Map<const Lanes>(offsets + stride + k);
+        fz += c * Eigen::Map<const Lanes>(offsets + 2 * stride + k);
+      }
+      apply(row.index[k], fx[0], fy[0], fz[0]);
+      if (both) apply(row.index[k + 1], fx[1], fy[1], fz[1]);
+      on_x += fx;
+      on_y += fy;
+      on_z += fz;
     }
   };
   if (vflag_global || vflag_atom)
-    each_partner(std::true_type());
+    each_pair(std::true_type());
   else
-    each_partner(std::false_type());
-  for (int d = 0; d < 3; d++) forces[3 * j + d] += on_j[d];
+    each_pair(std::false_type());
+  forces[3 * j] += on_x.sum();
+  forces[3 * j + 1] += on_y.sum();
+  forces[3 * j + 2] += on_z.sum();
 }
 
 }    // namespace LAMMPS_NS

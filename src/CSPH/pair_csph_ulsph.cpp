@@ -199,7 +199,7 @@ double PairCSPHULSPH::particle_support(int j) const
 void PairCSPHULSPH::eta_weights(int j, const CSPHBuiltRow &built, double *row)
 {
   const CSPHLayout &rows = partners->layout();
-  eta_form->weights(j, built, row, rows.per_partner(), rows.eta_weights(),
+  eta_form->weights(j, built, row, partners->capacity(), rows.eta_weights(),
                     partners->values(j) + rows.history_values(), *built.command);
 }
 
