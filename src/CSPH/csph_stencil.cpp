@@ -159,16 +159,16 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
 
 int CSPHStencil::build(const Source &source, const std::string &command)
 {
-  std::vector<std::array<double, 3>> points;
-  const std::unique_ptr<CSPH::CellList> cells = source.list ? nullptr : bin_search(source, points);
   is_member.resize(atom->nlocal + atom->nghost);
   for (size_t i = 0; i < is_member.size(); i++) is_member[i] = client.member(int(i));
+  std::vector<std::array<double, 3>> points;
+  const std::unique_ptr<CSPH::CellList> cells = source.list ? nullptr : bin_search(source, points);
   double worst = 1.0;
   tagint worst_atom = 0;
   int poor = 0, kept = 0;
   for (int j = 0; j < atom->nlocal; j++) {
     if (source.only && !source.only[j]) continue;
-    if (!client.member(j)) {
+    if (!is_member[j]) {
       store->set_partners(j, 0, nullptr);
       continue;
     }
@@ -206,7 +206,7 @@ int CSPHStencil::build(const Source &source, const std::string &command)
 
 /* ----------------------------------------------------------------------
    bins of the largest support over the search positions of owned and ghost
-   atoms, for a build without a neighbor list
+   atoms, for a build without a neighbor list (after is_member is set)
 ------------------------------------------------------------------------- */
 
 std::unique_ptr<CSPH::CellList> CSPHStencil::bin_search(const Source &source,
@@ -218,7 +218,7 @@ std::unique_ptr<CSPH::CellList> CSPHStencil::bin_search(const Source &source,
   const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
   double bin = 0.0;
   for (int j = 0; j < atom->nlocal; j++)
-    if (client.member(j)) bin = std::max(bin, client.support(j));
+    if (is_member[j]) bin = std::max(bin, client.support(j));
   return std::make_unique<CSPH::CellList>(points, bin > 0.0 ? bin : 1.0, periodic, domain->boxlo,
                                           domain->boxhi);
 }

@@ -79,10 +79,6 @@ struct CSPHStencilRow {
   // weight `at` of every partner, contiguous
   const double *plane(int at) const { return weights + at * capacity; }
   double weight(int k, int at) const { return weights[at * capacity + k]; }
-  CSPH::Vec3 gradient(int k, int at = CSPHLayout::GRADIENT) const
-  {
-    return {weight(k, at), weight(k, at + 1), weight(k, at + 2)};
-  }
 };
 
 // What a pair style tells the stencil about its particles
