@@ -74,6 +74,8 @@ endif()
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
+csph_add_test(CSPH:style:code_shape ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_code_shape.py ${CMAKE_SOURCE_DIR})
 
 # everything the suite runs, so that one build target prepares it
 add_custom_target(csph-tests)

@@ -1,0 +1,165 @@
+"""The performance scene of the benchmark suite: the cylinder at h = 0.0405 (15633 particles),
+one run at a time, every case three times and the fastest kept: cost per particle-step, the
+ratios the performance targets name, the speed-ups on 2 ranks and 2 OpenMP threads, and memory.
+See doc/benchmarks.md for what the numbers mean."""
+import math
+import os
+
+from report import cost, write_table
+from runner import failure_note
+from scenes_common import ETA_3D, PERFORMANCE_FORMS, COLUMNS, cylinder_run
+
+
+def performance(runner, quick, info):
+    """the cylinder at h = 0.0405 (15633 particles), one run at a time, 1 rank (and TL on 2
+    ranks, and on 2 OpenMP threads):
+    cost per particle-step, the ratios the performance targets name, and memory; each case
+    is run three times and the fastest run kept"""
+    big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
+    steps = 100 if quick else 600
+    runs, parallel = performance_runs(runner, big, small, steps)
+    runner.execute(runs, jobs=1)
+    by = fastest(runs)
+    write_performance_table(runner, by)
+    targets = performance_targets(by, big, small, parallel)
+    lines = performance_lines(by, big, small, steps, targets)
+    for name, value, goal, ok in targets:
+        print(f"TARGET {name}: {value:.3g} (goal {goal}) {'met' if ok else 'NOT met'}",
+              flush=True)
+    with open(os.path.join(runner.out, "performance_targets.md"), "w") as out:
+        out.write("\n".join(lines[2:]) + "\n")
+    return lines
+
+
+def performance_runs(runner, big, small, steps):
+    """every case three times, interleaved; returns the runs and the back-to-back triples (TL
+    on 1 rank, 2 ranks, 2 threads) of the speed-ups"""
+    runs, parallel = [], []
+    # every case three times, interleaved, keeping the fastest: the host's speed drifts by tens
+    # of %. The speed-ups come from runs made back to back: TL on 1 rank, 2 ranks, 2 threads.
+    for repeat in (1, 2, 3):
+        first = len(runs)
+        one = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
+                           tag=f"_perf{repeat}_np1", steps=steps)
+        two = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
+                           tag=f"_perf{repeat}_np2", steps=steps)
+        two.ranks = 2
+        threads = cylinder_run(runner, "TL omp2", big, 1.88, 0, pair="csph/tlsph",
+                               tag=f"_perf{repeat}_omp2", steps=steps)
+        threads.args += ["-sf", "omp", "-pk", "omp", "2"]
+        runs += [one, two, threads]
+        parallel.append((one, two, threads))
+        for h in (big, small):
+            for label, pair in PERFORMANCE_FORMS:
+                runs.append(cylinder_run(runner, label, h, 1.88, 0, pair=pair,
+                                         tag=f"_perf{repeat}", steps=steps))
+            runs.append(cylinder_run(runner, "MACHDYN hg10", h, 1.88, 0, hg=10.0,
+                                     tag=f"_perf{repeat}", steps=steps))
+        # the history (tip, energies, mode indicator) every 100 steps, not 10: the scene
+        # measures the solver, not the diagnostics
+        for run in runs[first:]:
+            run.args += ["-var", "sample", "100"]
+    return runs, parallel
+
+
+def loop(run):
+    """wall time of a run's loop; infinite if it has none"""
+    return run.log.get("loop") or math.inf
+
+
+def fastest(runs):
+    """the fastest run of each case: {(label, spacing, ranks): run}"""
+    by = {}
+    for run in runs:
+        key = (run.label, run.resolution, run.ranks)
+        if key not in by or loop(run) < loop(by[key]):
+            by[key] = run
+    return by
+
+
+def write_performance_table(runner, by):
+    """performance.csv and performance.md: the single-rank runs"""
+    rows = []
+    for run in by.values():
+        if run.ranks > 1:
+            continue
+        row = dict(cost(run, math.nan), scene="performance", formulation=run.label,
+                   resolution=f"h={run.resolution:g}", particles=run.log.get("atoms"),
+                   note=failure_note(run))
+        rows.append(row)
+    for row in rows:
+        for key in COLUMNS:
+            row.setdefault(key, "")
+    write_table(runner.out, "performance", rows, COLUMNS)
+
+
+def per_step(by, label, h, ranks=1):
+    """µs per particle-step of the fastest run of a case"""
+    run = by[(label, h, ranks)]
+    return cost(run, math.nan)["us_per_particle_step"]
+
+
+def marginal_memory(by, label, big, small):
+    """bytes per particle: the difference of peak RSS between the two spacings over the
+    difference of particles"""
+    a, b = by[(label, big, 1)], by[(label, small, 1)]
+    natoms = (a.log.get("atoms") or 0) - (b.log.get("atoms") or 0)
+    return (a.rss_kb - b.rss_kb) * 1024.0 / natoms if natoms > 0 else math.nan
+
+
+def performance_targets(by, big, small, parallel):
+    """(name, measured, goal, met) of each performance target"""
+    tl, machdyn = per_step(by, "TL", big), per_step(by, "MACHDYN hg10", big)
+    plain = per_step(by, "TL0", big)
+    # the best of the back-to-back triples; wall times, as LAMMPS counts threads as procs
+    speedup = max(loop(one) / loop(two) for one, two, _ in parallel)
+    threaded = max(loop(one) / loop(threads) for one, _, threads in parallel)
+    memory = {label: marginal_memory(by, label, big, small) for label, _ in PERFORMANCE_FORMS}
+    heaviest = max(memory, key=memory.get)
+    machdyn_memory = marginal_memory(by, "MACHDYN hg10", big, small)
+    # (target, formulation, goal, bound) of the costs per particle-step relative to TL's
+    ratios = [("PSUL3 / TL", "PSUL3", "<= 2", 2.0), ("PSUL20 / TL", "PSUL20", "<= 1.3", 1.3),
+              ("UL3 / TL", "UL3", "<= 2", 2.0), ("UL20 / TL", "UL20", "<= 1.3", 1.3),
+              ("UL3 d0 / TL (every row rebuilt)", "UL3 d0", "<= 2", 2.0),
+              ("UL20 d0 / TL (every row rebuilt)", "UL20 d0", "<= 1.3", 1.3),
+              ("PUL3 / TL", "PUL3", "<= 2", 2.0), ("PUL20 / TL", "PUL20", "<= 1.3", 1.3)]
+    return [
+        ("TL µs per particle-step", tl, "<= 0.2", tl <= 0.2),
+        ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
+        ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
+    ] + [(name, per_step(by, label, big) / tl, goal, per_step(by, label, big) / tl <= bound)
+         for name, label, goal, bound in ratios] + [
+        ("2 ranks / 1 rank speed-up (TL)", speedup, ">= 1.8", speedup >= 1.8),
+        ("2 OpenMP threads / 1 thread speed-up (TL, csph/tlsph/omp)", threaded, ">= 1.8",
+         threaded >= 1.8),
+        ("TL / MACHDYN memory per particle", memory["TL"] / machdyn_memory, "< 1",
+         memory["TL"] < machdyn_memory),
+        (f"largest CSPH memory per particle ({heaviest}) / MACHDYN",
+         memory[heaviest] / machdyn_memory, "< 1", memory[heaviest] < machdyn_memory),
+    ]
+
+
+def performance_lines(by, big, small, steps, targets):
+    """the scene's summary: what was run, the targets, and the cost and memory of each
+    formulation"""
+    natoms = by[("TL", big, 1)].log.get("atoms")
+    lines = ["## Performance (cylinder, one run at a time)", "",
+             f"{natoms} particles (h = {big}), {steps} steps from the initial state at "
+             f"1.88 m/s, PSUL with eta = {ETA_3D}; the fastest of three runs of each case, "
+             f"wall time of the run loop (setup excluded) on 1 rank, per "
+             f"particle-step; 2 ranks, or 2 threads of csph/tlsph/omp (wall time), for the "
+             f"speed-ups. Memory: peak RSS of the process, and "
+             f"per particle the difference of peak RSS between h = {big} and h = {small} "
+             f"over the difference of particles.", "",
+             "| target | measured | goal | met |", "|---|---:|---|---|"]
+    lines += [f"| {name} | {value:.3g} | {goal} | {'yes' if ok else 'NO'} |"
+              for name, value, goal, ok in targets]
+    lines += ["", "| formulation | µs/particle-step | pair µs/particle-step | peak RSS MB | "
+              "bytes/particle (marginal) |", "|---|---:|---:|---:|---:|"]
+    for label in [f[0] for f in PERFORMANCE_FORMS] + ["MACHDYN hg10"]:
+        run = by[(label, big, 1)]
+        c = cost(run, math.nan)
+        lines.append(f"| {label} | {c['us_per_particle_step']:.3f} | "
+                     f"{c['pair_us_per_particle_step']:.3f} | {run.rss_kb / 1024:.0f} | "
+                     f"{marginal_memory(by, label, big, small):.0f} |")
+    return lines
