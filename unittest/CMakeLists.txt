@@ -18,7 +18,7 @@ endif()
 foreach(name tlsph ulsph errors)
   add_executable(test_csph_${name} physics/test_csph_${name}.cpp physics/csph_test_main.cpp)
   target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
-  target_include_directories(test_csph_${name} PRIVATE physics)
+  target_include_directories(test_csph_${name} PRIVATE physics ${CMAKE_SOURCE_DIR}/src/CSPH)
   csph_add_test(CSPH:physics:${name} test_csph_${name})
 endforeach()
 
@@ -74,6 +74,8 @@ endif()
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
+csph_add_test(CSPH:style:include_layers ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_layers.py ${CMAKE_SOURCE_DIR})
 csph_add_test(CSPH:style:code_shape ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_code_shape.py ${CMAKE_SOURCE_DIR})
 

@@ -43,8 +43,7 @@ static const char *const KEYWORDS =
 ------------------------------------------------------------------------- */
 
 ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), ncolumns(0), nmax(0), nmax_gradient(0), values(nullptr),
-    gradients(nullptr), pair(nullptr)
+    Compute(lmp, narg, arg), ncolumns(0), nmax(0), midpoints(false), values(nullptr), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute csph/atom", error);
   int columns = 0;
@@ -80,7 +79,7 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "hourglass") {
       quantities.push_back(HOURGLASS);
       columns += 1;
-      comm_forward = 9;
+      midpoints = true;
     } else {
       error->all(FLERR, iarg, "Compute csph/atom: unknown keyword {}; expected {}", key, KEYWORDS);
     }
@@ -95,7 +94,6 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
 ComputeCSPHAtom::~ComputeCSPHAtom()
 {
   memory->destroy(values);
-  memory->destroy(gradients);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -105,19 +103,32 @@ void ComputeCSPHAtom::init()
   pair = PairCSPH::instance(lmp, "Compute csph/atom");
 }
 
+/* ---------------------------------------------------------------------- */
+
+static Mat3 deformation(const PairCSPH *pair, int i)
+{
+  double F[9];
+  pair->deformation_gradient(i, F);
+  return CSPH::ConstMapRow(F);
+}
+
 /* ----------------------------------------------------------------------
    columns of owned atom i from the state of the last force evaluation
 ------------------------------------------------------------------------- */
 
 void ComputeCSPHAtom::fill(int i, double *row) const
 {
-  const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
+  const Mat3 F = deformation(pair, i);
   const CSPH::Material &law = pair->material(atom->type[i]);
   const double *plastic = pair->plastic_state(i);
   // a plastic particle's stress and energy at the end of the step: the return map from the
-  // state of that step at the same F flows no further
+  // state of that step at the same gradient flows no further
   CSPH::ReturnMap map{};
-  if (plastic) map = law.plasticity().return_map(F, CSPH::unpack_plastic(plastic));
+  if (plastic) {
+    double paired[9];
+    pair->plastic_gradient(i, paired);
+    map = law.plasticity().return_map(CSPH::ConstMapRow(paired), CSPH::unpack_plastic(plastic));
+  }
   const auto cauchy = [&]() -> Mat3 {
     return plastic ? Mat3(map.kirchhoff / F.determinant()) : law.cauchy(F);
   };
@@ -143,10 +154,10 @@ void ComputeCSPHAtom::fill(int i, double *row) const
         row[n++] = atom->vfrac[i] * (plastic ? map.elastic_energy : law.energy_density(F));
         break;
       case PLASTIC_STRAIN:
-        row[n++] = plastic ? plastic[9] : 0.0;
+        row[n++] = plastic ? CSPH::plastic_strain(plastic) : 0.0;
         break;
       case PLASTIC_WORK:
-        row[n++] = plastic ? plastic[10] : 0.0;
+        row[n++] = plastic ? CSPH::plastic_work(plastic) : 0.0;
         break;
       case PARTNERS:
         row[n++] = pair->stencil().count(i);
@@ -171,7 +182,7 @@ void ComputeCSPHAtom::fill(int i, double *row) const
 
 double ComputeCSPHAtom::nonaffine(int i, bool midpoint) const
 {
-  const Mat3 F = Eigen::Map<const CSPH::RowMajor3>(pair->deformation_gradient(i));
+  const Mat3 F = deformation(pair, i);
   double **x = atom->x;
   double **x0 = atom->x0;
   const CSPHStencil::Row partners = pair->stencil().row(i);
@@ -183,7 +194,7 @@ double ComputeCSPHAtom::nonaffine(int i, bool midpoint) const
     const CSPH::Vec3 dX = pair->active_dims().project(CSPH::Vec3::Map(initial));
     const CSPH::Vec3 dx =
         pair->active_dims().project(CSPH::Vec3::Map(x[m]) - CSPH::Vec3::Map(x[i]));
-    const Mat3 A = midpoint ? Mat3(0.5 * (F + Eigen::Map<const CSPH::RowMajor3>(gradients[m]))) : F;
+    const Mat3 A = midpoint ? Mat3(0.5 * (F + deformation(pair, m))) : F;
     residual += (dx - A * dX).squaredNorm();
     scale += dX.squaredNorm();
   }
@@ -203,15 +214,7 @@ void ComputeCSPHAtom::compute_peratom()
     array_atom = values;
     vector_atom = values[0];    // rows of one column are contiguous
   }
-  if (comm_forward) {
-    if (atom->nmax > nmax_gradient) {
-      nmax_gradient = atom->nmax;
-      memory->grow(gradients, nmax_gradient, 9, "csph/atom:gradients");
-    }
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int c = 0; c < 9; c++) gradients[i][c] = pair->deformation_gradient(i)[c];
-    comm->forward_comm(this, 9);
-  }
+  if (midpoints) pair->forward_deformation();
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if ((mask[i] & groupbit) && pair->member(i))
@@ -223,25 +226,7 @@ void ComputeCSPHAtom::compute_peratom()
 
 /* ---------------------------------------------------------------------- */
 
-int ComputeCSPHAtom::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
-                                       int * /*pbc*/)
-{
-  int m = 0;
-  for (int i = 0; i < n; i++)
-    for (int c = 0; c < 9; c++) buf[m++] = gradients[list[i]][c];
-  return m;
-}
-
-void ComputeCSPHAtom::unpack_forward_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 9; c++) gradients[i][c] = buf[m++];
-}
-
-/* ---------------------------------------------------------------------- */
-
 double ComputeCSPHAtom::memory_usage()
 {
-  return (double) nmax * ncolumns * sizeof(double) + 9.0 * nmax_gradient * sizeof(double);
+  return (double) nmax * ncolumns * sizeof(double);
 }

@@ -30,8 +30,6 @@ class ComputeCSPHAtom : public Compute {
   ~ComputeCSPHAtom() override;
   void init() override;
   void compute_peratom() override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
  private:
@@ -48,9 +46,9 @@ class ComputeCSPHAtom : public Compute {
     HOURGLASS
   };
   std::vector<Quantity> quantities;
-  int ncolumns, nmax, nmax_gradient;
+  int ncolumns, nmax;
+  bool midpoints;    // the hourglass indicator needs F of the ghost atoms
   double **values;
-  double **gradients;    // F of owned and ghost atoms, for the hourglass indicator
   class PairCSPH *pair;
   void fill(int, double *) const;
   double nonaffine(int, bool midpoint) const;

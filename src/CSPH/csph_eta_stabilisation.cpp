@@ -25,11 +25,12 @@
 #include "error.h"
 #include "memory.h"
 #include "pair.h"
-#include "pair_csph_force_pass.h"
 
 #include <cmath>
 
 using namespace LAMMPS_NS;
+using CSPH::ConstMapRow;
+using CSPH::MapRow;
 using CSPH::Mat3;
 using CSPH::Vec3;
 

@@ -15,6 +15,7 @@
 #define LMP_CSPH_ETA_STABILISATION_H
 
 #include "csph_stencil.h"
+#include "csph_stencil_row.h"
 
 namespace LAMMPS_NS {
 

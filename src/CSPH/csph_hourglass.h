@@ -13,6 +13,14 @@
 
 namespace CSPH {
 
+// the hourglass coefficient alpha unless pair_style says otherwise: the weakest zero-energy
+// mode (wave vector pi/spacing along an axis) then oscillates at c_G/spacing, the top of the
+// unstabilised 1-D branch c sin(k spacing)/spacing (doc/src/pair_csph_tlsph.rst)
+inline constexpr double DEFAULT_HOURGLASS = 0.25;
+// in a plastic material the penalty's stress stops at this fraction of the yield stress
+// (limit_hourglass below, doc/src/pair_csph_tlsph.rst)
+inline constexpr double DEFAULT_HOURGLASS_YIELD = 0.03;
+
 // Variational hourglass control: an energy on the part of each partner offset that the
 // particle's deformation gradient does not explain,
 //   E_j = 1/2 c_j sum_k w_k |d_k - F_j D_k|^2,   c_j = alpha G V_j n / tr M_j,

@@ -17,6 +17,9 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 // per-atom 3x3 tensors are stored row-major in LAMMPS arrays of 9 doubles
 using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+// views of such a tensor
+using MapRow = Eigen::Map<RowMajor3>;
+using ConstMapRow = Eigen::Map<const RowMajor3>;
 
 // The directions in which a body deforms. 1-D and 2-D problems are run in LAMMPS's 3-D (or 2-D)
 // box with the remaining directions held rigid: offsets are projected onto the active

@@ -110,6 +110,27 @@ inline void pack_plastic(const PlasticState &state, double work, double *values)
   values[10] += work;
 }
 
+// the equivalent plastic strain and the plastic work (per particle) of a stored state
+inline double plastic_strain(const double *values)
+{
+  return values[9];
+}
+inline double plastic_work(const double *values)
+{
+  return values[10];
+}
+
+// A state that pairs with the incremental gradient f of a reference x^r, pushed forward to the
+// configuration x = f(x^r) when that becomes the new reference: the elastic left Cauchy-Green
+// tensor f Cp^-1 f^T is unchanged, and Cp^-1 <- f Cp^-1 f^T pairs with the new f = I.
+inline void push_forward_plastic(const Mat3 &f, double *values)
+{
+  PlasticState state = unpack_plastic(values);
+  state.cp_inverse = f * state.cp_inverse * f.transpose();
+  state.cp_inverse = 0.5 * (state.cp_inverse + state.cp_inverse.transpose()).eval();
+  pack_plastic(state, 0.0, values);
+}
+
 }    // namespace CSPH
 
 #endif

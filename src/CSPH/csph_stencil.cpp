@@ -37,10 +37,6 @@ using namespace LAMMPS_NS;
 using CSPH::Mat3;
 using CSPH::Vec3;
 
-// below this reciprocal condition number a correction matrix is treated as singular
-static constexpr double RCOND_MIN = 1.0e-8;
-// below this one it is reported as ill-conditioned
-static constexpr double RCOND_WARN = 1.0e-4;
 // partners closer to the support radius than this fraction of it are left out
 static constexpr double SUPPORT_TIE = 1.0e-10;
 
@@ -78,6 +74,11 @@ int CSPHStencil::capacity() const
   return store->capacity();
 }
 
+const tagint *CSPHStencil::ids(int j) const
+{
+  return store->ids(j);
+}
+
 const double *CSPHStencil::values(int j) const
 {
   return store->values(j);
@@ -98,7 +99,8 @@ double *CSPHStencil::values(int j)
 void CSPHStencil::gather(int j, const Source &source, const std::string &command)
 {
   const tagint *tag = atom->tag;
-  const double reach = client.support(j) * (1.0 - SUPPORT_TIE);
+  const double support = support_of(j, source);
+  const double reach = support * (1.0 - SUPPORT_TIE);
   const bool held_directions = active.count() < 3;
   const Mat3 metric = source.metric ? Mat3(Eigen::Map<const CSPH::RowMajor3>(source.metric[j]))
                                     : Mat3::Identity();
@@ -129,7 +131,7 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
     // lattice neighbours exactly at the support radius carry no kernel weight but would enter
     // the unweighted moment of the Hessian correction depending on round-off: leave them out
     if (outside(source.metric ? Vec3(active.project(metric * fit)) : fit, distance)) continue;
-    if (held_directions && (offset - fit).norm() > 1.0e-8 * client.support(j))
+    if (held_directions && (offset - fit).norm() > 1.0e-8 * support)
       error->one(FLERR,
                  "{}: atoms {} and {} are offset by {} in a held direction: with the "
                  "active keyword the body must be a single line or layer of particles",
@@ -184,7 +186,7 @@ int CSPHStencil::build(const Source &source, const std::string &command)
     bool stored = true;
     const double rcond = store_row(j, source, command, source.only != nullptr, stored);
     if (!stored) {
-      source.only[j] = 0;
+      if (source.only) source.only[j] = 0;
       kept++;
       continue;
     }
@@ -218,9 +220,17 @@ std::unique_ptr<CSPH::CellList> CSPHStencil::bin_search(const Source &source,
   const bool periodic[3] = {domain->xperiodic != 0, domain->yperiodic != 0, domain->zperiodic != 0};
   double bin = 0.0;
   for (int j = 0; j < atom->nlocal; j++)
-    if (is_member[j]) bin = std::max(bin, client.support(j));
+    if (is_member[j]) bin = std::max(bin, support_of(j, source));
   return std::make_unique<CSPH::CellList>(points, bin > 0.0 ? bin : 1.0, periodic, domain->boxlo,
                                           domain->boxhi);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double CSPHStencil::support_of(int j, const Source &source) const
+{
+  const double support = client.support(j);
+  return source.rule ? source.rule->support(j, support) : support;
 }
 
 /* ----------------------------------------------------------------------
@@ -231,55 +241,91 @@ std::unique_ptr<CSPH::CellList> CSPHStencil::bin_search(const Source &source,
 double CSPHStencil::store_row(int j, const Source &source, const std::string &command,
                               bool keep_poor, bool &stored)
 {
-  const int n = int(found.index.size());
-  const double support = client.support(j);
-  if (n == 0)
+  if (found.index.empty())
     error->one(FLERR, "{}: atom {} has no partners within its support radius {}", command,
-               atom->tag[j], support);
+               atom->tag[j], support_of(j, source));
+  if (!source.rule || !source.rule->fits_rows())
+    return kernel_fit(j, source, command, keep_poor, stored);
+  const CSPHFound partners{int(found.index.size()), found.index.data(), found.fit.data(),
+                           found.distance.data()};
+  return source.rule->fit(j, partners, keep_poor, stored);
+}
+
+/* ----------------------------------------------------------------------
+   the kernel weights of csph_correction.h, the hourglass weights and the
+   rule's own weights
+------------------------------------------------------------------------- */
+
+double CSPHStencil::kernel_fit(int j, const Source &source, const std::string &command,
+                               bool keep_poor, bool &stored)
+{
+  const int n = int(found.index.size());
+  const double support = support_of(j, source);
   const int *partners = found.index.data();
-  id_scratch.resize(n);
   volume_scratch.resize(n);
   weight_scratch.resize(n);
   gradient_scratch.resize(n);
-  for (int k = 0; k < n; k++) {
-    id_scratch[k] = atom->tag[partners[k]];
-    volume_scratch[k] = source.volumes[partners[k]];
-  }
+  for (int k = 0; k < n; k++) volume_scratch[k] = source.volumes[partners[k]];
   const CSPH::GradientFit fit = CSPH::least_squares_gradient(
       kernel, support, active, n, found.distance.data(), found.fit.data(), volume_scratch.data(),
       gradient_scratch.data(), weight_scratch.data());
   stored = !(keep_poor && fit.rcond < RCOND_WARN);
   if (!stored) return fit.rcond;
-  if (fit.rcond < RCOND_MIN)
-    error->one(FLERR,
-               "{}: gradient correction matrix of atom {} is singular (reciprocal "
-               "condition {:.3g}) with {} partners within support {}: the partners are too few "
-               "or lie on a line or plane; increase the support radius, or use the active "
-               "keyword for a 1-D or 2-D body",
-               command, atom->tag[j], fit.rcond, n, support);
-  double *row = store->set_partners(j, n, id_scratch.data());
+  check_condition(j, fit.rcond, n, command);
+  double *row = start_row(j, n, partners);
   const int capacity = store->capacity();
   for (int k = 0; k < n; k++)
     for (int d = 0; d < 3; d++)
       row[(CSPHLayout::GRADIENT + d) * capacity + k] = gradient_scratch[k][d];
-  if (rows.hourglass) {
-    const double c = CSPH::hourglass_coefficient(client.hourglass_stiffness(j), source.volumes[j],
-                                                 fit.moment, active.count());
-    for (int k = 0; k < n; k++) row[rows.hourglass_weight() * capacity + k] = c * weight_scratch[k];
-    Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = c * fit.moment;
-  }
-  if (rows.eta) {
+  write_hourglass(j, row, source.volumes[j], fit.moment, n, weight_scratch.data());
+  if (source.rule) {
     const CSPHBuiltRow built{n,
                              partners,
                              found.fit.data(),
                              found.distance.data(),
                              volume_scratch.data(),
                              gradient_scratch.data(),
+                             weight_scratch.data(),
                              support,
                              &command};
-    client.eta_weights(j, built, row);
+    source.rule->extra_weights(j, built, row);
   }
   return fit.rcond;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CSPHStencil::check_condition(int j, double rcond, int n, const std::string &command) const
+{
+  if (rcond >= RCOND_MIN) return;
+  error->one(FLERR,
+             "{}: gradient correction matrix of atom {} is singular (reciprocal "
+             "condition {:.3g}) with {} partners within support {}: the partners are too few "
+             "or lie on a line or plane; increase the support radius, or use the active "
+             "keyword for a 1-D or 2-D body",
+             command, atom->tag[j], rcond, n, client.support(j));
+}
+
+/* ---------------------------------------------------------------------- */
+
+double *CSPHStencil::start_row(int j, int n, const int *partners)
+{
+  id_scratch.resize(n);
+  for (int k = 0; k < n; k++) id_scratch[k] = atom->tag[partners[k]];
+  return store->set_partners(j, n, id_scratch.data());
+}
+
+/* ---------------------------------------------------------------------- */
+
+void CSPHStencil::write_hourglass(int j, double *row, double volume, const Mat3 &moment, int n,
+                                  const double *scalar_weights)
+{
+  if (!rows.hourglass) return;
+  const int capacity = store->capacity();
+  const double c =
+      CSPH::hourglass_coefficient(client.hourglass_stiffness(j), volume, moment, active.count());
+  for (int k = 0; k < n; k++) row[rows.hourglass_weight() * capacity + k] = c * scalar_weights[k];
+  Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = c * moment;
 }
 
 /* ----------------------------------------------------------------------

@@ -18,6 +18,7 @@
 
 #include "csph_correction.h"
 #include "csph_plasticity.h"
+#include "csph_stencil_row.h"
 
 #include <array>
 #include <memory>
@@ -39,46 +40,43 @@ class CSPHBuiltRow {
   const double *distances;          // kernel distances
   const double *volumes;
   const CSPH::Vec3 *gradients;
+  const double *scalar_weights;    // w_k of the fit (csph_correction.h)
   double support;
   const std::string *command;    // the build's command, for error messages
 };
 
+// the partners a build found for one owned atom, in ascending ID order
+struct CSPHFound {
+  int n;
+  const int *index;                 // local indices
+  const CSPH::Vec3 *fit_offsets;    // offsets of the fit positions, projected
+  const double *distances;          // kernel distances
+};
+
 // Where each quantity lives in a partner's row of weights and in a particle's block of values
-// of the partner store. Every reader and writer of the store goes through this layout.
+// of the partner store. Every reader and writer of the store goes through this layout. A form
+// of the updated Lagrangian declares how many weights per partner and values per particle it
+// keeps, and finds them at form_weights() and form_state().
 struct CSPHLayout {
   bool hourglass = false;    // per partner c w_k, per particle c M (csph_hourglass.h)
-  bool eta = false;          // per partner the paper's stabilised weights w_k (3) and s_k (1)
-  bool history = false;      // per particle F_r (incremental gradient, F = f F_r)
-  // per particle the inverse metric of its last rebuild and the deformation gradient of the
-  // last force evaluation (direct form: they migrate and restart with the particle)
-  bool metric = false;
   bool plastic = false;    // per particle the J2 state (csph_plasticity.h), when a type is plastic
+  int form_planes = 0;     // per partner: the weights of the form beside the gradient's
+  int form_values = 0;     // per particle: the state of the form
 
-  int per_partner() const { return 3 + int(hourglass) + 4 * int(eta); }
+  int per_partner() const { return 3 + int(hourglass) + form_planes; }
   int per_atom() const
   {
-    return 9 * (int(hourglass) + int(history) + 2 * int(metric)) +
-        CSPH::PLASTIC_VALUES * int(plastic);
+    return 9 * int(hourglass) + 9 + form_values + CSPH::PLASTIC_VALUES * int(plastic);
   }
   static constexpr int GRADIENT = 0;
   int hourglass_weight() const { return 3; }
-  int eta_weights() const { return 3 + int(hourglass); }
+  int form_weights() const { return 3 + int(hourglass); }
   static constexpr int SCALED_MOMENT = 0;
-  int history_values() const { return 9 * int(hourglass); }
-  int metric_values() const { return 9 * (int(hourglass) + int(history)); }
-  int last_gradient_values() const { return metric_values() + 9; }
-  int plastic_values() const { return 9 * (int(hourglass) + int(history) + 2 * int(metric)); }
-};
-
-// The partners of one owned atom: local indices (closest image) and their weights
-struct CSPHStencilRow {
-  int n;
-  const int *index;
-  const double *weights;    // planes of `capacity` values, one per weight, see CSPHLayout
-  int capacity;
-  // weight `at` of every partner, contiguous
-  const double *plane(int at) const { return weights + at * capacity; }
-  double weight(int k, int at) const { return weights[at * capacity + k]; }
+  // the gradient the stencil fitted at the last force evaluation (row-major): the deformation
+  // gradient of the total Lagrangian and direct forms, the incremental one of the others
+  int gradient_values() const { return 9 * int(hourglass); }
+  int form_state() const { return gradient_values() + 9; }
+  int plastic_values() const { return form_state() + form_values; }
 };
 
 // What a pair style tells the stencil about its particles
@@ -88,9 +86,26 @@ class CSPHStencilClient {
   virtual bool member(int i) const = 0;                   // atom i is part of the body
   virtual double support(int j) const = 0;                // support radius of owned atom j
   virtual double hourglass_stiffness(int j) const = 0;    // alpha times its modulus
-  // the paper's stabilised weights of owned atom j (CSPHLayout::eta) into its row (planes of
-  // the store's capacity)
-  virtual void eta_weights(int, const CSPHBuiltRow &, double *) const {}
+};
+
+// How a form of the updated Lagrangian changes a build: the support of a particle, the fit of
+// its row (by default the kernel weights of csph_correction.h), and weights of its own after
+// the gradient's
+class CSPHRowRule {
+ public:
+  virtual ~CSPHRowRule() noexcept(false) = default;
+  virtual double support(int /*j*/, double type_support) const { return type_support; }
+  // whether fit() writes the rows instead of the kernel fit
+  virtual bool fits_rows() const { return false; }
+  // writes the row of owned atom j (CSPHStencil::start_row) and returns the reciprocal
+  // condition of its fit; with keep_poor, a row that would be ill-conditioned is left as it
+  // was and `stored` cleared
+  virtual double fit(int /*j*/, const CSPHFound &, bool /*keep_poor*/, bool & /*stored*/)
+  {
+    return 0.0;
+  }
+  // after the kernel fit: the form's planes of the row (planes of the store's capacity)
+  virtual void extra_weights(int /*j*/, const CSPHBuiltRow &, double * /*row*/) {}
 };
 
 // The partners of each owned particle and their weights: the partner search, the weights of
@@ -114,6 +129,7 @@ class CSPHStencil : protected Pointers {
     // owned atoms whose rows are rebuilt, nullptr: all; a partial rebuild keeps the old row of
     // an atom whose new one would be ill-conditioned, and clears its flag
     char *only = nullptr;
+    CSPHRowRule *rule = nullptr;    // the form's changes to the build
   };
 
   CSPHStencil(class LAMMPS *, class FixCSPHPartners *, const CSPH::Kernel &,
@@ -121,10 +137,20 @@ class CSPHStencil : protected Pointers {
 
   void set_layout(const CSPHLayout &);
   const CSPHLayout &layout() const { return rows; }
-  // the number of rows kept (partial rebuilds only)
+  // the number of rows kept (partial rebuilds, or a rule that fits rows)
   int build(const Source &, const std::string &command);
+  // for a CSPHRowRule that fits rows: the row of weights to fill for owned atom j with these
+  // partners, and its hourglass weights and moment from the scalar weights of its fit; below
+  // RCOND_MIN a fit is an error, below RCOND_WARN it is counted as ill-conditioned
+  double *start_row(int j, int n, const int *partners);
+  void write_hourglass(int j, double *row, double volume, const CSPH::Mat3 &moment, int n,
+                       const double *scalar_weights);
+  void check_condition(int j, double rcond, int n, const std::string &command) const;
+  static constexpr double RCOND_MIN = 1.0e-8;
+  static constexpr double RCOND_WARN = 1.0e-4;
   void refresh_indices(const std::string &command);
   Row row(int j) const;
+  const tagint *ids(int j) const;
   int count(int j) const;
   int capacity() const;    // the most partners any row may hold
   const double *values(int j) const;
@@ -154,6 +180,7 @@ class CSPHStencil : protected Pointers {
     std::vector<double> distance;
   } found;
   std::vector<tagint> id_scratch;
+  double support_of(int j, const Source &) const;
   std::vector<double> volume_scratch, weight_scratch;
   std::vector<CSPH::Vec3> gradient_scratch;
 
@@ -161,6 +188,8 @@ class CSPHStencil : protected Pointers {
                                              std::vector<std::array<double, 3>> &points);
   void gather(int j, const Source &, const std::string &command);
   double store_row(int j, const Source &, const std::string &command, bool keep_poor, bool &stored);
+  double kernel_fit(int j, const Source &, const std::string &command, bool keep_poor,
+                    bool &stored);
   void warn_ill_conditioned(int, double, tagint, const std::string &command) const;
 };
 

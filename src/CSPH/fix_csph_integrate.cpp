@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "csph_linalg.h"
+#include "csph_time_step.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -60,8 +61,8 @@ void FixCSPHIntegrate::init()
 }
 
 /* ----------------------------------------------------------------------
-   explicit CSPH is unstable above about 1.5 wave crossings of the
-   shortest partner distance per step (1-D bar); warn from one on
+   a fixed time step past the stable limit of csph_time_step.h is worth a
+   warning
 ------------------------------------------------------------------------- */
 
 void FixCSPHIntegrate::setup(int /*vflag*/)
@@ -70,12 +71,12 @@ void FixCSPHIntegrate::setup(int /*vflag*/)
   if (!modify->get_fix_by_style("^csph/dt").empty()) return;
   const PairCSPH *pair = PairCSPH::instance(lmp, "Fix csph/integrate");
   const double crossing = pair->wave_crossing_time(groupbit);
-  if (crossing > 0.0 && update->dt > crossing && comm->me == 0)
+  if (crossing > 0.0 && update->dt > CSPH::STABLE_COURANT * crossing && comm->me == 0)
     error->warning(FLERR,
-                   "Fix csph/integrate: time step {:.4g} exceeds the wave crossing time "
-                   "{:.4g} of the shortest partner distance (Courant factor {:.3g}); explicit "
-                   "CSPH is stable only up to about 1.3: reduce it or use fix csph/dt",
-                   update->dt, crossing, update->dt / crossing);
+                   "Fix csph/integrate: time step {:.4g} is {:.3g} wave crossing times {:.4g} "
+                   "of the shortest partner distance; explicit CSPH is stable only up to about "
+                   "{} (fix csph/dt): reduce it or use fix csph/dt",
+                   update->dt, update->dt / crossing, crossing, CSPH::STABLE_COURANT);
 }
 
 /* ---------------------------------------------------------------------- */

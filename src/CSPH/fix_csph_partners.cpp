@@ -55,7 +55,7 @@ static void widen_rows(Memory *memory, T **&array, int nmax, int nrows, int plan
 
 FixCSPHPartners::FixCSPHPartners(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), npartner(nullptr), partner(nullptr), weight(nullptr), value(nullptr),
-    built(0), maxpartner(1), nweight(3), nvalue(0)
+    built(0), maxpartner(1), nweight(3), nvalue(0), comm_first(0), comm_count(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix CSPH/PARTNERS command: internal fix, no arguments");
   restart_global = 1;
@@ -104,6 +104,7 @@ void FixCSPHPartners::configure(int weights_per_partner, int values_per_atom)
   if (nvalue) memory->create(value, nmax, nvalue, "csph/partners:value");
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
   update_exchange_size();
+  comm_forward = nvalue;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -178,6 +179,36 @@ double *FixCSPHPartners::set_partners(int i, int n, const tagint *ids)
   npartner[i] = n;
   std::memcpy(partner[i], ids, sizeof(tagint) * n);
   return weight[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCSPHPartners::forward_values(int first, int count)
+{
+  if (first < 0 || count <= 0 || first + count > nvalue)
+    error->all(FLERR, "Fix CSPH/PARTNERS: values {} to {} out of {} cannot be communicated", first,
+               first + count - 1, nvalue);
+  comm_first = first;
+  comm_count = count;
+  comm->forward_comm(this, count);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixCSPHPartners::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                       int * /*pbc*/)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int c = 0; c < comm_count; c++) buf[m++] = value[list[i]][comm_first + c];
+  return m;
+}
+
+void FixCSPHPartners::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < comm_count; c++) value[i][comm_first + c] = buf[m++];
 }
 
 /* ----------------------------------------------------------------------

@@ -28,8 +28,9 @@ namespace LAMMPS_NS {
 // per particle. Created by the CSPH pair styles; carries the data through migration and
 // restart. The weights of a particle are planes: weight w of partner k is at w * capacity() +
 // k, so that a pass over the partners reads each weight from one contiguous array. It knows
-// nothing about what the numbers mean: CSPHStencil (the only writer) defines them. Records for
-// migration and restart list each partner's ID and weights together.
+// nothing about what the numbers mean: CSPHStencil and the forms (through CSPHLayout) define
+// them. Records for migration and restart list each partner's ID and weights together; the
+// values of ghost atoms are filled by forward_values() when a reader needs them.
 class FixCSPHPartners : public Fix {
  public:
   FixCSPHPartners(class LAMMPS *, int, char **);
@@ -53,10 +54,14 @@ class FixCSPHPartners : public Fix {
   double *values(int i) { return value ? value[i] : nullptr; }
   // replaces the partners of owned atom i; returns its row of weights to fill
   double *set_partners(int i, int n, const tagint *ids);
+  // values first .. first+count-1 of the owned atoms to their ghosts
+  void forward_values(int first, int count);
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   void write_restart(FILE *) override;
@@ -76,6 +81,7 @@ class FixCSPHPartners : public Fix {
   int maxpartner;
   int nweight;
   int nvalue;
+  int comm_first, comm_count;    // the block of values of a forward communication
   void update_exchange_size();
   int pack_record(int, double *);
   int unpack_record(int, const double *);

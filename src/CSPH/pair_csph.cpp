@@ -19,6 +19,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "csph_hourglass.h"
 #include "csph_material.h"
 #include "csph_material_reader.h"
 #include "csph_stencil.h"
@@ -38,13 +39,6 @@
 using namespace LAMMPS_NS;
 
 static const char *const PARTNER_FIX_ID = "CSPH_PARTNERS";
-// the hourglass coefficient alpha unless pair_style says otherwise: the weakest zero-energy
-// mode (wave vector pi/spacing along an axis) then oscillates at c_G/spacing, the top of the
-// unstabilised 1-D branch c sin(k spacing)/spacing (doc/src/pair_csph_tlsph.rst)
-static constexpr double DEFAULT_HOURGLASS = 0.25;
-// in a plastic material the penalty's stress stops at this fraction of the yield stress
-// (csph_hourglass.h, doc/src/pair_csph_tlsph.rst)
-static constexpr double DEFAULT_HOURGLASS_YIELD = 0.03;
 
 namespace {
 // what the stencil needs to know of the pair style's particles
@@ -54,10 +48,6 @@ class PairClient : public CSPHStencilClient {
   bool member(int i) const override { return pair.member(i); }
   double support(int j) const override { return pair.particle_support(j); }
   double hourglass_stiffness(int j) const override { return pair.hourglass_stiffness(j); }
-  void eta_weights(int j, const CSPHBuiltRow &built, double *row) const override
-  {
-    pair.eta_weights(j, built, row);
-  }
 
  private:
   PairCSPH &pair;
@@ -68,9 +58,9 @@ class PairClient : public CSPHStencilClient {
 
 PairCSPH::PairCSPH(LAMMPS *lmp) :
     Pair(lmp), kernel(new CSPH::Kernel), active(new CSPH::ActiveDims), materials(nullptr),
-    support_radius(nullptr), hourglass(DEFAULT_HOURGLASS), hourglass_yield(DEFAULT_HOURGLASS_YIELD),
-    fix_partners(nullptr), partners(nullptr), client(nullptr), defgrad(nullptr), max_increment(0.0),
-    track_increment(false), nmax_state(0), eta_unit(nullptr)
+    support_radius(nullptr), hourglass(CSPH::DEFAULT_HOURGLASS),
+    hourglass_yield(CSPH::DEFAULT_HOURGLASS_YIELD), fix_partners(nullptr), partners(nullptr),
+    client(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -94,7 +84,6 @@ PairCSPH::~PairCSPH()
   delete client;
   delete kernel;
   delete active;
-  memory->destroy(defgrad);
 }
 
 /* ----------------------------------------------------------------------
@@ -164,134 +153,6 @@ bool PairCSPH::member(int i) const
   return setflag[t][t] != 0;
 }
 
-/* ----------------------------------------------------------------------
-   pair_style csph/... [kernel cubic|wendland] [active x|y|z|xy|xz|yz|xyz]
-                       [hourglass alpha] [hourglass/yield beta]
-                       [keywords of the derived style]
-------------------------------------------------------------------------- */
-
-void PairCSPH::settings(int narg, char **arg)
-{
-  auto type = CSPH::KernelType::CUBIC_SPLINE;
-  const bool three_d = domain->dimension == 3;
-  bool flags[3] = {true, true, three_d};
-  hourglass = DEFAULT_HOURGLASS;
-  hourglass_yield = DEFAULT_HOURGLASS_YIELD;
-  settings_given.clear();
-  reset_settings();
-  for (int iarg = 0; iarg < narg; iarg += 2) {
-    const std::string key = arg[iarg];
-    settings_given.push_back(key);
-    if (iarg + 1 >= narg) error->all(FLERR, iarg, "{}: missing value after {}", command(), key);
-    const std::string value = arg[iarg + 1];
-    if (key == "kernel") {
-      if (value == "cubic")
-        type = CSPH::KernelType::CUBIC_SPLINE;
-      else if (value == "wendland")
-        type = CSPH::KernelType::WENDLAND_C2;
-      else
-        error->all(FLERR, iarg + 1, "{}: unknown kernel {}; expected cubic or wendland", command(),
-                   value);
-    } else if (key == "active") {
-      parse_active(value, iarg + 1, flags);
-    } else if (key == "hourglass") {
-      hourglass = utils::numeric(FLERR, value, false, lmp);
-      if (!std::isfinite(hourglass) || hourglass < 0.0)
-        error->all(FLERR, iarg + 1, "{}: hourglass must be >= 0 and finite (0: off), got {}",
-                   command(), value);
-    } else if (key == "hourglass/yield") {
-      hourglass_yield = value == "none" ? 0.0 : utils::numeric(FLERR, value, false, lmp);
-      if (!std::isfinite(hourglass_yield) || hourglass_yield < 0.0 ||
-          (hourglass_yield == 0.0 && value != "none"))
-        error->all(FLERR, iarg + 1,
-                   "{}: hourglass/yield must be a fraction of the yield stress > 0 or none (no "
-                   "limit), got {}",
-                   command(), value);
-    } else if (!parse_setting(key, value, iarg)) {
-      error->all(FLERR, iarg, "{}: unknown keyword {}; expected {}", command(), key,
-                 setting_keywords());
-    }
-  }
-  *active = CSPH::ActiveDims(flags[0], flags[1], flags[2]);
-  *kernel = CSPH::Kernel(type, active->count());
-  // weights built with other settings are stale: rebuild them at the next run
-  if (fix_partners) fix_partners->mark_stale();
-}
-
-/* ---------------------------------------------------------------------- */
-
-bool PairCSPH::given(const std::string &keyword) const
-{
-  return std::find(settings_given.begin(), settings_given.end(), keyword) != settings_given.end();
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairCSPH::parse_active(const std::string &value, int iarg, bool flags[3])
-{
-  const bool three_d = domain->dimension == 3;
-  bool valid =
-      !value.empty() && value.find_first_not_of(three_d ? "xyz" : "xy") == std::string::npos;
-  for (int d = 0; d < 3; d++) {
-    flags[d] = value.find("xyz"[d]) != std::string::npos;
-    if (std::count(value.begin(), value.end(), "xyz"[d]) > 1) valid = false;
-  }
-  if (!valid)
-    error->all(FLERR, iarg, "{}: invalid active directions {}; expected {}", command(), value,
-               three_d ? "x, y, z, xy, xz, yz or xyz" : "x, y or xy (2d simulation)");
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I J <model> <parameters> support R
-   pair_coeff I J file <material file> <entry> support R
-   the material of a particle is that of its own type: only I = J is set
-------------------------------------------------------------------------- */
-
-void PairCSPH::coeff(int narg, char **arg)
-{
-  const std::string cmd = fmt::format("Pair_coeff for {}", force->pair_style);
-  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff", error);
-  if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-
-  const std::vector<std::string> words(arg + 2, arg + narg);
-  const CSPHMaterialReader reader(lmp, cmd);
-  CSPH::Material material;
-  size_t pos = 0;
-  if (words[0] == "file") {
-    if (words.size() < 3) error->all(FLERR, "{}: expected file <filename> <entry>", cmd);
-    material = reader.read_file(words[1], words[2]);
-    pos = 3;
-  } else {
-    material = reader.parse(words, pos, "in pair_coeff");
-  }
-  double support = 0.0;
-  while (pos < words.size()) {
-    if (words[pos] != "support")
-      error->all(FLERR, int(pos) + 2, "{}: unknown keyword {}; expected support", cmd, words[pos]);
-    support = reader.positive_value(words, pos, "in pair_coeff");
-    pos += 2;
-  }
-  if (support <= 0.0) error->all(FLERR, "{}: missing 'support <radius>'", cmd);
-
-  int count = 0;
-  for (int t = std::max(ilo, jlo); t <= std::min(ihi, jhi); t++, count++) {
-    materials[t] = material;
-    support_radius[t] = support;
-    setflag[t][t] = 1;
-  }
-  if (count == 0)
-    error->all(FLERR,
-               "{}: a particle's material is that of its own type: use I = J "
-               "(e.g. pair_coeff 1 1 or * *), got {} {}",
-               cmd, arg[0], arg[1]);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = setflag[i][i] && setflag[j][j];
-  if (fix_partners) fix_partners->mark_stale();
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairCSPH::init_style()
@@ -352,32 +213,37 @@ const double *PairCSPH::plastic_state(int i) const
   return partners->values(i) + partners->layout().plastic_values();
 }
 
+/* ----------------------------------------------------------------------
+   the stored gradient of the last force evaluation is F in the forms
+   without a reference deformation
+------------------------------------------------------------------------- */
+
+void PairCSPH::deformation_gradient(int i, double *F) const
+{
+  const double *f = partners->values(i) + partners->layout().gradient_values();
+  for (int c = 0; c < 9; c++) F[c] = f[c];
+}
+
+void PairCSPH::plastic_gradient(int i, double *F) const
+{
+  deformation_gradient(i, F);
+}
+
+void PairCSPH::forward_deformation()
+{
+  fix_partners->forward_values(partners->layout().gradient_values(), 9);
+}
+
 /* ---------------------------------------------------------------------- */
 
-double PairCSPH::particle_support(int j) const
+double PairCSPH::particle_support(int i) const
 {
-  return support_radius[atom->type[j]];
+  return support_radius[atom->type[i]];
 }
 
 double PairCSPH::hourglass_stiffness(int j) const
 {
   return hourglass * materials[atom->type[j]].hourglass_modulus();
-}
-
-/* ----------------------------------------------------------------------
-   the non-affine strain at which the penalty's stress alpha G e reaches
-   hourglass_yield times the yield stress of a plastic type
-------------------------------------------------------------------------- */
-
-void PairCSPH::set_hourglass_limits()
-{
-  hourglass_limit.assign(atom->ntypes + 1, 0.0);
-  for (int t = 1; t <= atom->ntypes; t++) {
-    const CSPH::Material &law = materials[t];
-    const double stiffness = hourglass * law.hourglass_modulus();
-    if (setflag[t][t] && law.plastic() && hourglass_yield > 0.0 && stiffness > 0.0)
-      hourglass_limit[t] = hourglass_yield * law.yield / stiffness;
-  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -403,14 +269,14 @@ double PairCSPH::init_one(int i, int j)
 void PairCSPH::setup()
 {
   if (!fix_partners->is_built()) {
-    reset_reference();
+    begin_reference();
     CSPHStencil::Source initial;
     initial.search = initial.fit = atom->x0;
     initial.minimum_image = true;
     initial.volumes = atom->vfrac;
+    initial.rule = row_rule();
     partners->build(initial, command());
   }
-  grow_state();
 }
 
 /* ----------------------------------------------------------------------
@@ -433,7 +299,6 @@ double PairCSPH::wave_crossing_time(int groupbit) const
   for (int j = 0; j < atom->nlocal; j++) {
     if (!(mask[j] & groupbit) || !member(j)) continue;
     const double density = atom->rmass[j] / atom->vfrac[j];
-    const double speed = std::sqrt(force->ftm2v * stiffest_modulus(type[j]) / density);
     const CSPHStencil::Row row = partners->row(j);
     double spacing_sq = DBL_MAX;
     for (int k = 0; k < row.n; k++) {
@@ -441,7 +306,9 @@ double PairCSPH::wave_crossing_time(int groupbit) const
       const double dx = xk[0] - x[j][0], dy = xk[1] - x[j][1], dz = xk[2] - x[j][2];
       spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
     }
-    local_min = std::min(local_min, std::sqrt(spacing_sq) / speed);
+    local_min = std::min(local_min,
+                         CSPH::crossing_time(std::sqrt(spacing_sq), stiffest_modulus(type[j]),
+                                             density, force->ftm2v));
   }
   double global_min = DBL_MAX;
   MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);
@@ -450,19 +317,9 @@ double PairCSPH::wave_crossing_time(int groupbit) const
 
 /* ---------------------------------------------------------------------- */
 
-void PairCSPH::grow_state()
-{
-  if (atom->nmax <= nmax_state) return;
-  nmax_state = atom->nmax;
-  memory->grow(defgrad, nmax_state, 9, "pair:defgrad");
-}
-
-/* ---------------------------------------------------------------------- */
-
 double PairCSPH::memory_usage()
 {
   double bytes = Pair::memory_usage();
-  bytes += 9.0 * nmax_state * sizeof(double);
   if (partners) bytes += partners->memory_usage();
   return bytes;
 }

@@ -16,6 +16,7 @@
 
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace CSPH {
@@ -25,6 +26,11 @@ struct Material;
 }    // namespace CSPH
 
 namespace LAMMPS_NS {
+
+// the forms of the deformation gradient that the force pass knows (pair_csph_force_pass.h)
+struct CSPHTotalForm;
+struct CSPHHistoryForm;
+struct CSPHConvectedForm;
 
 // Shared base of the CSPH pair styles: kernel, active directions and hourglass control
 // (pair_style arguments), material law and support radius per atom type (pair_coeff), the
@@ -49,28 +55,55 @@ class PairCSPH : public Pair {
   // `command` when there is none or more than one
   static PairCSPH *instance(class LAMMPS *, const std::string &command);
 
-  // read access for computes and fixes
+  // read access for computes, fixes and the forms of the updated Lagrangian
   const CSPH::Material &material(int type) const;
   double support(int type) const { return support_radius[type]; }
+  double particle_support(int i) const;    // of atom i's type
+  double largest_support() const;
   const CSPH::ActiveDims &active_dims() const { return *active; }
+  const CSPH::Kernel &kernel_function() const { return *kernel; }
   const class CSPHStencil &stencil() const { return *partners; }
+  class CSPHStencil &stencil() { return *partners; }
+  class FixCSPHPartners &store() { return *fix_partners; }
+  double hourglass_coefficient() const { return hourglass; }
   // atom i belongs to the body of this style: its type has CSPH coefficients
   bool member(int i) const;
+  // the name of this style in messages, also as a sub-style of hybrid
+  std::string command() const;
+  // whether the last pair_style command gave this keyword
+  bool given(const std::string &keyword) const;
+  // every setting as a pair_style line would give it, e.g. "kernel cubic active xyz ..."
+  virtual std::string settings_text() const;
   // min over the group's members of (shortest current partner distance / fastest wave speed,
   // the stabilisation's stiffness included); 0 if the group has none. Needs partner indices,
   // i.e. a force evaluation since the last reneighboring.
   double wave_crossing_time(int groupbit) const;
-  // deformation gradient of owned atom i at the last force evaluation, row-major
-  const double *deformation_gradient(int i) const { return defgrad[i]; }
-  // the plastic state of owned atom i (csph_plasticity.h, unpack_plastic), nullptr for a
-  // material without one
+  // deformation gradient of atom i at the last force evaluation, row-major; for ghost atoms
+  // after forward_deformation()
+  virtual void deformation_gradient(int i, double *F) const;
+  virtual void forward_deformation();
+  // the plastic state of owned atom i (csph_plasticity.h), nullptr for a material without one,
+  // and the gradient it pairs with (the deformation gradient, or the incremental gradient of a
+  // form that pushes the state forward at its updates)
   const double *plastic_state(int i) const;
-
-  // for the stencil: support radius of owned atom j, and alpha times its hourglass modulus
-  virtual double particle_support(int j) const;
+  virtual void plastic_gradient(int i, double *F) const;
+  // for the stencil: alpha times the hourglass modulus of owned atom j
   double hourglass_stiffness(int j) const;
-  // for the stencil: the paper's stabilised weights of owned atom j (pair csph/ulsph eta)
-  virtual void eta_weights(int, const class CSPHBuiltRow &, double *) {}
+
+  // The per-step force pass of one form over all owned members into atom->f, the energy and
+  // the virial (f dot r included); the /omp variants split the threadable forms over threads
+  virtual void run_pass(const CSPHTotalForm &, int eflag, int vflag);
+  virtual void run_pass(const CSPHHistoryForm &, int eflag, int vflag);
+  virtual void run_pass(const CSPHConvectedForm &, int eflag, int vflag);
+  // a pass of any form on one thread, without f dot r (pair_csph_force_pass.h)
+  template <class Form> void serial_pass(const Form &, int eflag);
+  // forces -/+ S g_jk on partner k and atom j for a stress S (column-major) of owned atom j
+  void scatter_stress(int j, const double *stress);
+  // the virial from f dot r, if this evaluation asks for it (after a serial pass)
+  void virial_from_forces()
+  {
+    if (vflag_fdotr) virial_fdotr_compute();
+  }
 
  protected:
   CSPH::Kernel *kernel;
@@ -85,44 +118,27 @@ class PairCSPH : public Pair {
   class FixCSPHPartners *fix_partners;
   class CSPHStencil *partners;
   class CSPHStencilClient *client;
-  double **defgrad;        // per owned atom (and ghost, for updates), 9 values
-  double max_increment;    // largest deformation since the last update on this process
-  bool track_increment;    // compute max_increment (adaptive updates)
-  int nmax_state;
 
-  std::string command() const;
-  // hooks for derived styles: extra pair_style keywords and what the partner store holds
+  // hooks for derived styles: extra pair_style keywords, their default hourglass limit, what
+  // the partner store holds and the modulus of the fastest wave of a type
   virtual bool parse_setting(const std::string &, const std::string &, int) { return false; }
   virtual std::string setting_keywords() const
   {
     return "kernel, active, hourglass or hourglass/yield";
   }
-  virtual void reset_settings() {}
-  bool given(const std::string &keyword) const;
+  virtual double default_hourglass_yield() const;
   virtual struct CSPHLayout layout() const;
-  // modulus of the fastest wave of a type, the stabilisation's stiffness included
   virtual double stiffest_modulus(int type) const;
-  // called before the partners are built in the initial configuration x0
-  virtual void reset_reference() {}
-  virtual void grow_state();
-  double largest_support() const;
+  // called before the partners are built in the initial configuration x0, and the rule of
+  // that build
+  virtual void begin_reference() {}
+  virtual class CSPHRowRule *row_rule() { return nullptr; }
   void set_hourglass_limits();
 
-  // the per-step pass: F (= f F_r with HISTORY), stress and energy of every member, and the
-  // pair forces; ETA adds the paper's stabilisation, HOURGLASS the penalty. The first form runs
-  // on owned atoms from..to-1 into a Sink (pair_csph_force_pass.h), the second on all of them
-  // into SerialSink.
+  // the pass of one form over owned atoms from..to-1 into a Sink (pair_csph_force_pass.h)
+  template <class Form, bool HOURGLASS, class Sink>
+  void force_pass(const Form &, int eflag, int from, int to, Sink &);
   struct SerialSink;
-  template <bool HISTORY, bool ETA, bool HOURGLASS, class Sink>
-  void force_pass(int eflag, int from, int to, Sink &);
-  template <bool HISTORY, bool ETA, bool HOURGLASS> void force_pass(int eflag);
-  // the pass of the forms without history or eta (TL, direct UL) and the virial; the /omp
-  // variants run it on threads
-  virtual void direct_pass(int eflag, int vflag);
-  void stabilisation_force_pass(double eta);
-  // f_j at the current positions with the current stencil (eta-stabilised if so built)
-  void current_gradient(int j, double *f_rows);
-  class CSPHEtaStabilisation *eta_unit;    // set by pair csph/ulsph with eta > 0
 
  private:
   void allocate();

@@ -15,8 +15,7 @@
    Contributing authors: CSPH developers
 ------------------------------------------------------------------------- */
 
-// The serial force passes of the CSPH pair styles (pair_csph_force_pass.h) and the paper's
-// stabilisation forces.
+// The serial force passes of the CSPH pair styles (pair_csph_force_pass.h).
 
 #include "pair_csph_force_pass.h"
 
@@ -24,7 +23,6 @@
 #include "update.h"
 
 using namespace LAMMPS_NS;
-using CSPH::Mat3;
 using CSPH::Vec3;
 
 /* ----------------------------------------------------------------------
@@ -51,59 +49,32 @@ void PairCSPH::SerialSink::inverted(int j, double J)
                    pair->command(), pair->atom->tag[j], J, pair->update->ntimestep);
 }
 
-/* ---------------------------------------------------------------------- */
-
-template <bool HISTORY, bool ETA, bool HOURGLASS> void PairCSPH::force_pass(int eflag)
-{
-  SerialSink sink(this);
-  force_pass<HISTORY, ETA, HOURGLASS>(eflag, 0, atom->nlocal, sink);
-  max_increment = sink.increment;
-}
-
-template void PairCSPH::force_pass<false, false, false>(int);
-template void PairCSPH::force_pass<false, false, true>(int);
-template void PairCSPH::force_pass<true, false, false>(int);
-template void PairCSPH::force_pass<true, false, true>(int);
-template void PairCSPH::force_pass<true, true, false>(int);
-
 /* ----------------------------------------------------------------------
-   the pass of the forms without history or eta (TL, direct UL), with the
-   virial from f dot r
+   the threadable forms on one thread, with the virial from f dot r
 ------------------------------------------------------------------------- */
 
-void PairCSPH::direct_pass(int eflag, int)
+void PairCSPH::run_pass(const CSPHTotalForm &form, int eflag, int)
 {
-  if (partners->layout().hourglass)
-    force_pass<false, false, true>(eflag);
-  else
-    force_pass<false, false, false>(eflag);
+  serial_pass(form, eflag);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairCSPH::run_pass(const CSPHHistoryForm &form, int eflag, int)
+{
+  serial_pass(form, eflag);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+void PairCSPH::run_pass(const CSPHConvectedForm &form, int eflag, int)
+{
+  serial_pass(form, eflag);
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairCSPH::current_gradient(int j, double *f_rows)
-{
-  const CSPHLayout &rows = partners->layout();
-  const CSPHStencil::Row row = partners->row(j);
-  Mat3 f = gradient_of<false>(row, atom->x, j, rows.eta ? rows.eta_weights() : CSPHLayout::GRADIENT,
-                              *active, nullptr);
-  if (rows.eta) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
-  MapRow{f_rows} = f;
-}
-
-/* ----------------------------------------------------------------------
-   the paper's stabilisation forces -eta sum_l Q_l g_li, as pairs +/- eta
-   Q_l g_lk on k and l; needs the complete Q of the owned particles
-   (reverse-communicated)
-------------------------------------------------------------------------- */
-
-void PairCSPH::stabilisation_force_pass(double eta)
+void PairCSPH::scatter_stress(int j, const double *stress)
 {
   SerialSink sink(this);
-  for (int l = 0; l < atom->nlocal; l++) {
-    if (partners->count(l) == 0) continue;
-    const Mat3 sum = -eta * ConstMapRow(eta_unit->sum(l));
-    scatter<false>(l, partners->row(l), sum.data(), CSPHLayout::GRADIENT, nullptr, 1.0, sink);
-  }
+  scatter<false>(j, partners->row(j), stress, CSPHLayout::GRADIENT, nullptr, 1.0, sink);
 }

@@ -17,10 +17,12 @@
 
 // The per-step force computation shared by the CSPH pair styles and their /omp variants, over a
 // range of owned members, into a Sink: the forces, energy and virial of the whole process
-// (PairCSPH::SerialSink) or of one thread (the OPENMP variants). HISTORY multiplies the
-// incremental gradient by each particle's reference deformation F_r (incremental updated
-// Lagrangian); ETA adds the stabilisation of Vidal, Bonet & Huerta (2007); HOURGLASS the
-// variational hourglass penalty (csph_hourglass.h). All are template parameters so that a
+// (PairCSPH::SerialSink) or of one thread (the OPENMP variants). A form says how the gradient
+// f that the stencil fits becomes the deformation gradient F and the stress that its weights act
+// on: F = f (total Lagrangian, direct updated Lagrangian), F = f F_r (the paper's incremental
+// form, and with CSPHEtaForm its eta stabilisation), or the convected form's F = f F_r with
+// the plastic state pushed forward to the last reference. HOURGLASS adds the variational
+// hourglass penalty (csph_hourglass.h). Form and penalty are template parameters, so that a
 // scene pays only for what it asks for. Not a style header: it may include Eigen.
 
 #ifndef LMP_PAIR_CSPH_FORCE_PASS_H
@@ -39,103 +41,10 @@
 
 namespace LAMMPS_NS {
 
-using MapRow = Eigen::Map<CSPH::RowMajor3>;
-using ConstMapRow = Eigen::Map<const CSPH::RowMajor3>;
-
-// the whole process's share of a pass: atom->f, the pair's energy and virial
-struct PairCSPH::SerialSink {
-  explicit SerialSink(PairCSPH *owner) :
-      pair(owner), forces(owner->atom->f), offsets(owner->offset_scratch)
-  {
-  }
-  PairCSPH *pair;
-  double **forces;
-  double increment = 0.0;          // largest |f - I| (adaptive updates)
-  std::vector<double> &offsets;    // partner offsets of the particle in the pass, kept between
-                                   // steps so that the pass allocates nothing
-  void energy(int j, double value);
-  void virial(int j, int m, const CSPH::Vec3 &force, const CSPH::Vec3 &separation);
-  void inverted(int j, double J);
-};
-
-// The loops over partners take two partners at a time, one in each lane of a 2-vector: the
-// weights of a row are planes (FixCSPHPartners), so a pair of them loads at once. Each lane sums
-// its own partners, and the two sums meet at the end; the order is fixed by the row, so the sums
-// are the same on any number of processes and threads.
-using Lanes = Eigen::Array2d;
-
-// values k and k + 1 of a plane; past the last partner, 0
-inline Lanes lanes(const double *plane, int k, bool both)
-{
-  return both ? Lanes(Eigen::Map<const Lanes>(plane + k)) : Lanes(plane[k], 0.0);
-}
-
-// the partner offsets of a pass: planes of d_x, d_y, d_z, with room for a second lane past the
-// last partner
-inline int offset_plane(const CSPHStencil::Row &row)
-{
-  return row.capacity + 1;
-}
-
 /* ----------------------------------------------------------------------
-   f_j = sum_k d_k (x) g_jk with d_k = x_k - x_j in the active directions and
-   the identity in held ones; with KEEP the d_k are kept in `offsets` (planes
-   of offset_plane(row) values) for the scatter
-------------------------------------------------------------------------- */
-
-template <bool KEEP>
-inline CSPH::Mat3 gradient_of(const CSPHStencil::Row &row, double **x, int j, int weights_at,
-                              const CSPH::ActiveDims &active, double *offsets)
-{
-  const CSPH::Vec3 moving = active.project(CSPH::Vec3::Ones());
-  // the rows of x are contiguous (Memory::create): indexing from the first one saves a
-  // dependent pointer load per partner
-  const double *positions = x[0];
-  const double *xj = x[j];
-  const double *g[3] = {row.plane(weights_at), row.plane(weights_at + 1),
-                        row.plane(weights_at + 2)};
-  const int stride = offset_plane(row);
-  Lanes sum[3][3];
-  for (auto &line : sum)
-    for (auto &value : line) value.setZero();
-  for (int k = 0; k < row.n; k += 2) {
-    const bool both = k + 1 < row.n;
-    const double *xa = positions + 3 * row.index[k];
-    const double *xb = both ? positions + 3 * row.index[k + 1] : xa;
-    Lanes d[3], w[3];
-    for (int a = 0; a < 3; a++) {
-      d[a] = (Lanes(xa[a], xb[a]) - xj[a]) * moving[a];
-      if (KEEP) Eigen::Map<Lanes>(offsets + a * stride + k) = d[a];
-      w[a] = lanes(g[a], k, both);
-    }
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) sum[a][b] += d[a] * w[b];
-  }
-  CSPH::Mat3 f = active.held_identity();
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) f(a, b) += sum[a][b].sum();
-  return f;
-}
-
-/* ----------------------------------------------------------------------
-   sum_k c w_k |d_k|^2, for the hourglass energy
-------------------------------------------------------------------------- */
-
-inline double scaled_squares(const CSPHStencil::Row &row, int at, const double *offsets)
-{
-  const int stride = offset_plane(row);
-  double sum = 0.0;
-  for (int k = 0; k < row.n; k++) {
-    const double dx = offsets[k], dy = offsets[stride + k], dz = offsets[2 * stride + k];
-    sum += row.weight(k, at) * (dx * dx + dy * dy + dz * dz);
-  }
-  return sum;
-}
-
-/* ----------------------------------------------------------------------
-   V0 P of a plastic particle from its state at the end of the last step;
-   the new state and the step's plastic work go into `state`, its elastic
-   energy into `energy`
+   V0 P of a plastic particle at F from its state at the end of the last
+   step; the new state and the step's plastic work go into `state`, its
+   elastic energy into `energy`
 ------------------------------------------------------------------------- */
 
 inline CSPH::Mat3 plastic_stress(const CSPH::Material &law, const CSPH::Mat3 &F, double volume,
@@ -147,20 +56,110 @@ inline CSPH::Mat3 plastic_stress(const CSPH::Material &law, const CSPH::Mat3 &F,
   return volume * CSPH::J2Plasticity::first_piola(map, F);
 }
 
+// V0 P(F) of a particle, its plastic state (if any) paired with F
+inline CSPH::Mat3 material_stress(const CSPH::Material &law, const CSPH::Mat3 &F, double volume,
+                                  double *plastic, double &energy)
+{
+  return law.plastic() ? plastic_stress(law, F, volume, plastic, energy)
+                       : CSPH::Mat3(volume * law.first_piola(F));
+}
+
+// F = f: the gradient of the total Lagrangian and direct forms
+struct CSPHTotalForm {
+  int weights_at = CSPHLayout::GRADIENT;
+  void correct(int, const CSPHStencilRow &, CSPH::Mat3 &) const {}
+  CSPH::Mat3 deformation(const CSPH::Mat3 &f, const double *) const { return f; }
+  CSPH::Mat3 stress(const CSPH::Material &law, const CSPH::Mat3 &, const CSPH::Mat3 &F,
+                    double volume, const double *, double *plastic, double &energy) const
+  {
+    return material_stress(law, F, volume, plastic, energy);
+  }
+  void accumulate(int, const CSPHStencilRow &, const CSPH::Mat3 &) const {}
+};
+
+// F = f F_r with F_r at `history` of a particle's values: the stress the incremental weights
+// act on is V0 P F_r^T = V_r P_r
+struct CSPHHistoryForm : CSPHTotalForm {
+  int history = 0;
+  CSPH::Mat3 deformation(const CSPH::Mat3 &f, const double *values) const
+  {
+    return f * CSPH::ConstMapRow(values + history);
+  }
+  CSPH::Mat3 stress(const CSPH::Material &law, const CSPH::Mat3 &, const CSPH::Mat3 &F,
+                    double volume, const double *values, double *plastic, double &energy) const
+  {
+    return material_stress(law, F, volume, plastic, energy) *
+        CSPH::ConstMapRow(values + history).transpose();
+  }
+};
+
+// the paper's eta stabilisation on the incremental form; its passes run on one thread
+struct CSPHEtaForm : CSPHHistoryForm {
+  CSPHEtaStabilisation *unit = nullptr;
+  void correct(int j, const CSPHStencilRow &row, CSPH::Mat3 &f) const
+  {
+    unit->correct_gradient(j, row, weights_at, f);
+  }
+  void accumulate(int j, const CSPHStencilRow &row, const CSPH::Mat3 &stress) const
+  {
+    unit->accumulate(j, row, weights_at, stress);
+  }
+};
+
+// F = f F_r for the elastic laws; a plastic state pushed forward to every new reference pairs
+// with f, and its Kirchhoff stress tau gives V0 tau f^-T directly
+struct CSPHConvectedForm : CSPHHistoryForm {
+  CSPH::Mat3 stress(const CSPH::Material &law, const CSPH::Mat3 &f, const CSPH::Mat3 &F,
+                    double volume, const double *values, double *plastic, double &energy) const
+  {
+    if (law.plastic()) return plastic_stress(law, f, volume, plastic, energy);
+    return CSPHHistoryForm::stress(law, f, F, volume, values, plastic, energy);
+  }
+};
+
+// the whole process's share of a pass: atom->f, the pair's energy and virial
+struct PairCSPH::SerialSink {
+  explicit SerialSink(PairCSPH *owner) :
+      pair(owner), forces(owner->atom->f), offsets(owner->offset_scratch)
+  {
+  }
+  PairCSPH *pair;
+  double **forces;
+  std::vector<double> &offsets;    // partner offsets of the particle in the pass, kept between
+                                   // steps so that the pass allocates nothing
+  void energy(int j, double value);
+  void virial(int j, int m, const CSPH::Vec3 &force, const CSPH::Vec3 &separation);
+  void inverted(int j, double J);
+};
+
 /* ----------------------------------------------------------------------
-   one pass per owned member j: f_j, F (= f_j F_r with HISTORY), stress and
-   energy, then the pair forces -/+ (S_j g_jk [+ s c w_jk d_k]) on partner k and
-   on j (ghost forces are summed back by reverse communication), so linear
-   momentum is conserved exactly
+   sum_k c w_k |d_k|^2, for the hourglass energy
 ------------------------------------------------------------------------- */
 
-template <bool HISTORY, bool ETA, bool HOURGLASS, class Sink>
-void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
+inline double scaled_squares(const CSPHStencilRow &row, int at, const double *offsets)
+{
+  const int stride = offset_plane(row);
+  double sum = 0.0;
+  for (int k = 0; k < row.n; k++) {
+    const double dx = offsets[k], dy = offsets[stride + k], dz = offsets[2 * stride + k];
+    sum += row.weight(k, at) * (dx * dx + dy * dy + dz * dz);
+  }
+  return sum;
+}
+
+/* ----------------------------------------------------------------------
+   one pass per owned member j: f_j, F, stress and energy, then the pair
+   forces -/+ (S_j g_jk [+ s c w_jk d_k]) on partner k and on j (ghost forces
+   are summed back by reverse communication), so linear momentum is
+   conserved exactly
+------------------------------------------------------------------------- */
+
+template <class Form, bool HOURGLASS, class Sink>
+void PairCSPH::force_pass(const Form &form, int eflag, int from, int to, Sink &sink)
 {
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
   const CSPHLayout &rows = partners->layout();
-  const int grad_at = ETA ? rows.eta_weights() : CSPHLayout::GRADIENT;
   std::vector<double> &offsets = sink.offsets;
   // sized once per pass: resizing per particle writes the vector's header, which the threads'
   // scratch vectors share a cache line with
@@ -169,33 +168,27 @@ void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
   for (int j = from; j < to; j++) {
     const CSPHStencil::Row row = partners->row(j);
     if (row.n == 0) continue;
-    CSPH::Mat3 f = gradient_of<HOURGLASS>(row, atom->x, j, grad_at, *active, offsets.data());
-    if (ETA) eta_unit->correct_gradient(j, row, rows.eta_weights(), f);
-    const double *values = partners->values(j);
-    const CSPH::Mat3 F = HISTORY ? CSPH::Mat3(f * ConstMapRow(values + rows.history_values())) : f;
-    // deformation since the last reference update, for adaptive updates
-    if (HISTORY && track_increment)
-      sink.increment = std::max(sink.increment, (f - CSPH::Mat3::Identity()).norm());
+    CSPH::Mat3 f =
+        gradient_of<HOURGLASS>(row, atom->x, j, form.weights_at, *active, offsets.data());
+    form.correct(j, row, f);
+    double *values = partners->values(j);
+    const CSPH::Mat3 F = form.deformation(f, values);
     const double J = F.determinant();
     if (!(J > 0.0)) {
       sink.inverted(j, J);
       continue;
     }
-    MapRow{defgrad[j]} = F;
-    if (rows.metric) MapRow(partners->values(j) + rows.last_gradient_values()) = F;
+    CSPH::MapRow(values + rows.gradient_values()) = f;
     atom->rho[j] = atom->rmass[j] / (J * vfrac[j]);
 
     const CSPH::Material &law = materials[type[j]];
     double energy = 0.0;
-    // V0 P F_r^T = V_r P_r: the stress that the incremental weights act on
-    CSPH::Mat3 stress = law.plastic()
-        ? plastic_stress(law, F, vfrac[j], partners->values(j) + rows.plastic_values(), energy)
-        : CSPH::Mat3(vfrac[j] * law.first_piola(F));
+    CSPH::Mat3 stress =
+        form.stress(law, f, F, vfrac[j], values, values + rows.plastic_values(), energy);
     if (eflag && !law.plastic()) energy = vfrac[j] * law.energy_density(F);
-    if (HISTORY) stress = stress * ConstMapRow(values + rows.history_values()).transpose();
     double bond_scale = 1.0;
     if (HOURGLASS) {
-      const ConstMapRow scaled_moment(values + CSPHLayout::SCALED_MOMENT);
+      const CSPH::ConstMapRow scaled_moment(values + CSPHLayout::SCALED_MOMENT);
       const double strain_limit = hourglass_limit[type[j]];
       if (eflag || strain_limit > 0.0) {
         const CSPH::HourglassLimit limited = CSPH::limit_hourglass(
@@ -208,9 +201,20 @@ void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
       stress += bond_scale * CSPH::hourglass_stress(f, scaled_moment);
     }
     if (eflag) sink.energy(j, energy);
-    if (ETA) eta_unit->accumulate(j, row, rows.eta_weights(), stress);
-    scatter<HOURGLASS>(j, row, stress.data(), grad_at, offsets.data(), bond_scale, sink);
+    form.accumulate(j, row, stress);
+    scatter<HOURGLASS>(j, row, stress.data(), form.weights_at, offsets.data(), bond_scale, sink);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+template <class Form> void PairCSPH::serial_pass(const Form &form, int eflag)
+{
+  SerialSink sink(this);
+  if (partners->layout().hourglass)
+    force_pass<Form, true>(form, eflag, 0, atom->nlocal, sink);
+  else
+    force_pass<Form, false>(form, eflag, 0, atom->nlocal, sink);
 }
 
 /* ----------------------------------------------------------------------
@@ -219,7 +223,7 @@ void PairCSPH::force_pass(int eflag, int from, int to, Sink &sink)
 ------------------------------------------------------------------------- */
 
 template <bool BONDS, class Sink>
-void PairCSPH::scatter(int j, const CSPHStencil::Row &row, const double *stress_values,
+void PairCSPH::scatter(int j, const CSPHStencilRow &row, const double *stress_values,
                        int weights_at, const double *offsets, double bond_scale, Sink &sink)
 {
   double **x = atom->x;

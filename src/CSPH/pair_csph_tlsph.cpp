@@ -19,6 +19,7 @@
 
 #include "csph_stencil.h"
 #include "neighbor.h"
+#include "pair_csph_force_pass.h"
 
 using namespace LAMMPS_NS;
 
@@ -32,6 +33,5 @@ void PairCSPHTLSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (neighbor->ago == 0) partners->refresh_indices(command());
-  grow_state();
-  direct_pass(eflag, vflag);
+  run_pass(CSPHTotalForm(), eflag, vflag);
 }

@@ -268,7 +268,7 @@ void print_form(const Options &opt, const Lattice &lat, const Form &form)
   const ZoneSummary zone = summarise_zone(a, grid);
   const Material &law = a.setup.material;
   const double rule = form.eta > 0.0
-      ? std::max(stiffest_modulus(law, 0.0, lat.dim), stabilised_modulus(law, form.eta))
+      ? stiffest_modulus(law, 0.0, lat.dim, form.eta)
       : stiffest_modulus(law, form.hourglass, lat.dim);
   // velocity Verlet is stable for omega dt < 2; fix csph/dt takes dt = C spacing / sqrt(rule)
   const double critical = 2.0 * std::sqrt(rule) / zone.omega_max;

@@ -41,19 +41,23 @@ TEST_F(CSPHErrors, PairStyleArguments)
                  "got 0");
     expect_error("pair_style csph/ulsph hourglass/yield -0.1",
                  "hourglass/yield must be a fraction of the yield stress > 0 or none");
-    expect_error("pair_style csph/ulsph eta -0.3", "eta must be >= 0 and finite, got -0.3");
+    expect_error("pair_style csph/ulsph gradient incremental eta -0.3",
+                 "eta must be >= 0 and finite, got -0.3");
     expect_error("pair_style csph/ulsph distortion -1", "distortion must be >= 0 and finite");
     expect_error("pair_style csph/ulsph gradient total",
-                 "unknown gradient total; expected direct or incremental");
+                 "unknown gradient total; expected convected, direct or incremental");
     expect_error("pair_style csph/ulsph update -1", "update interval must be >= 0");
-    expect_error("pair_style csph/ulsph hscale 0", "hscale must be positive and finite");
-    expect_error("pair_style csph/ulsph hframe body", "unknown hframe body; expected lab or local");
-    expect_error("pair_style csph/ulsph adaptive inf",
+    expect_error("pair_style csph/ulsph gradient incremental hscale 0",
+                 "hscale must be positive and finite");
+    expect_error("pair_style csph/ulsph gradient incremental hframe body",
+                 "unknown hframe body; expected lab or local");
+    expect_error("pair_style csph/ulsph gradient incremental adaptive inf",
                  "Expected floating point parameter instead of 'inf'");
+    expect_error("pair_style csph/ulsph gradient convected reweight -0.2",
+                 "reweight must be >= 0 and finite, got -0.2");
     expect_error("pair_style csph/ulsph bogus 1",
                  "expected kernel, active, hourglass, hourglass/yield, update, gradient, "
-                 "distortion, adaptive, eta, "
-                 "hscale, hframe or scale_support");
+                 "distortion, adaptive, eta, hscale, hframe, scale_support or reweight");
 }
 
 // pair_style hybrid takes one csph sub-style (they would share the partner
@@ -71,20 +75,27 @@ TEST_F(CSPHErrors, OneCSPHSubStyleOfHybrid)
     expect_error("run 0", "pair_style hybrid supports one csph sub-style, found several");
 }
 
-// keywords of one form of csph/ulsph, and the two stabilisations, exclude each
-// other
+// a keyword of another form of csph/ulsph is an error of the pair_style command;
+// the two stabilisations of the incremental form exclude each other when a run
+// starts
 TEST_F(CSPHErrors, UpdatedLagrangianForms)
 {
     body();
-    const std::vector<std::pair<std::string, std::string>> cases = {
-        {"csph/ulsph eta 0.3", "eta belongs to gradient incremental"},
-        {"csph/ulsph adaptive 0.01", "adaptive belongs to gradient incremental"},
+    const std::vector<std::pair<std::string, std::string>> at_once = {
+        {"csph/ulsph eta 0.3", "eta belongs to gradient incremental, not direct"},
+        {"csph/ulsph adaptive 0.01", "adaptive belongs to gradient incremental, not direct"},
         {"csph/ulsph scale_support yes", "scale_support belongs to gradient incremental"},
-        {"csph/ulsph gradient incremental distortion 0.1", "distortion belongs to gradient direct"},
+        {"csph/ulsph gradient incremental distortion 0.1",
+         "distortion belongs to gradient direct, not incremental"},
+        {"csph/ulsph gradient convected eta 0.3", "eta belongs to gradient incremental, not convected"},
+        {"csph/ulsph reweight 0.3", "reweight belongs to gradient convected, not direct"}};
+    for (const auto &[style, message] : at_once)
+        expect_error("pair_style " + style, message);
+    const std::vector<std::pair<std::string, std::string>> at_run = {
         {"csph/ulsph gradient incremental hframe local", "hframe sets the eta stabilisation"},
         {"csph/ulsph gradient incremental eta 0.3 hourglass 0.25",
          "eta and hourglass are alternative stabilisations"}};
-    for (const auto &[style, message] : cases) {
+    for (const auto &[style, message] : at_run) {
         commands({"pair_style " + style, GOOD_COEFF});
         expect_error("run 0", message);
     }
@@ -228,7 +239,9 @@ TEST_F(CSPHErrors, IllConditionedAndLargeStepWarnings)
     EXPECT_NE(text.find("32 particles have an ill-conditioned gradient correction"),
               std::string::npos)
         << text;
-    EXPECT_NE(text.find("exceeds the wave crossing time"), std::string::npos) << text;
+    EXPECT_NE(text.find("explicit CSPH is stable only up to about 1.1 (fix csph/dt)"),
+              std::string::npos)
+        << text;
 }
 
 TEST_F(CSPHErrors, SmallPeriodicBoxAndLateAtoms)

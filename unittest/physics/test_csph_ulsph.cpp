@@ -8,7 +8,9 @@
 
 #include "csph_test_fixture.h"
 
+#include "pair_csph.h"
 #include "update.h"
+#include "utils.h"
 
 using namespace CSPHTest;
 
@@ -46,6 +48,13 @@ protected:
     // one step without time integration: a reference update is due at step 1 with
     // update 1
     void step() { command("run 1 post no"); }
+    // the settings of the pair style, as a pair_style line gives them
+    std::string settings() const
+    {
+        auto *pair = dynamic_cast<LAMMPS_NS::PairCSPH *>(lmp->force->pair);
+        EXPECT_NE(pair, nullptr);
+        return pair ? pair->settings_text() : "";
+    }
     int partners_of(int id)
     {
         const int i = lmp->atom->map(id);
@@ -315,5 +324,37 @@ TEST_F(ULSPH, ZigZagModeStiffness)
                         1.0e-6 * (predicted + 1.0e-3 * kappa * amplitude))
                 << c.style << ", X = " << X;
         }
+    }
+}
+
+// every keyword of both pair styles, each away from its default, comes back
+// from a restart file with the value given: the settings after read_restart
+// equal those after pair_style, and name every keyword of the pair_style line
+TEST_F(ULSPH, EveryKeywordSurvivesRestart)
+{
+    const std::vector<std::string> styles = {
+        "csph/tlsph kernel wendland active x hourglass 0.4 hourglass/yield 0.0417",
+        "csph/ulsph kernel wendland active x hourglass 0.4 hourglass/yield 0.0417 update 7 "
+        "gradient direct distortion 0.2",
+        "csph/ulsph kernel wendland active x hourglass 0 hourglass/yield 0.0417 update 7 "
+        "gradient incremental adaptive 0.01 eta 0.2 hscale 1.5 hframe local scale_support yes",
+        "csph/ulsph kernel wendland active x hourglass 0.4 hourglass/yield 0.0417 update 7 "
+        "gradient convected reweight 0.2"};
+    const std::string file = ::testing::TempDir() + "csph_settings.restart";
+    for (const std::string &style : styles) {
+        command("clear");
+        make_block(6, 1, 1, 0.0);
+        commands({"pair_style " + style, NEOHOOKEAN, "run 0 post no"});
+        const std::string given = settings();
+        const std::vector<std::string> words = LAMMPS_NS::utils::split_words(style);
+        for (size_t w = 1; w + 1 < words.size(); w += 2)
+            EXPECT_NE(given.find(words[w] + " " + words[w + 1]), std::string::npos)
+                << words[w] << " in " << given;
+        command("write_restart " + file);
+        command("clear");
+        command("read_restart " + file);
+        EXPECT_EQ(settings(), given) << style;
+        run0();
+        EXPECT_EQ(settings(), given) << style << ", after a run";
     }
 }

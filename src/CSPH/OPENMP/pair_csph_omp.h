@@ -15,16 +15,17 @@
    Contributing authors: CSPH developers
 ------------------------------------------------------------------------- */
 
-// The OpenMP variant of a CSPH pair style: the force pass of the forms without history or eta
-// (total Lagrangian, direct updated Lagrangian) split over threads by owned atom, each thread
-// scattering into its own force array (OPENMP's ThrData), reduced by fix omp. Stencil builds,
-// reference updates and the passes of the incremental form stay serial (they write atom->f,
-// which is thread 0's array). The member definitions are in pair_csph_omp_impl.h. Not
-// a style header.
+// The OpenMP variant of a CSPH pair style: the force pass of every form but the paper's eta form
+// (total Lagrangian; the direct, incremental and convected updated Lagrangian) split over
+// threads by owned atom, each thread scattering into its own force array (OPENMP's ThrData),
+// reduced by fix omp. Stencil builds, reference updates and the passes of the eta form stay
+// serial (they write atom->f, which is thread 0's array). The member definitions are in
+// pair_csph_force_pass_omp.h. Not a style header.
 
 #ifndef LMP_PAIR_CSPH_OMP_H
 #define LMP_PAIR_CSPH_OMP_H
 
+#include "pair_csph.h"
 #include "suffix.h"
 #include "thr_omp.h"
 
@@ -40,12 +41,22 @@ template <class Base> class PairCSPHOMP : public Base, public ThrOMP {
     this->respa_enable = 0;
   }
   double memory_usage() override { return Base::memory_usage() + memory_usage_thr(); }
-
- protected:
-  void direct_pass(int eflag, int vflag) override;
+  void run_pass(const CSPHTotalForm &form, int eflag, int vflag) override
+  {
+    threaded_pass(form, eflag, vflag);
+  }
+  void run_pass(const CSPHHistoryForm &form, int eflag, int vflag) override
+  {
+    threaded_pass(form, eflag, vflag);
+  }
+  void run_pass(const CSPHConvectedForm &form, int eflag, int vflag) override
+  {
+    threaded_pass(form, eflag, vflag);
+  }
 
  private:
   struct ThreadSink;
+  template <class Form> void threaded_pass(const Form &, int eflag, int vflag);
   // per thread: partner offsets kept between steps, the first inverted atom and its J
   std::vector<std::vector<double>> thread_offsets;
   std::vector<int> inverted_atom;

@@ -17,7 +17,7 @@
 
 #include "pair_csph_tlsph_omp.h"
 
-#include "pair_csph_omp_impl.h"
+#include "pair_csph_force_pass_omp.h"
 
 namespace LAMMPS_NS {
 template class PairCSPHOMP<PairCSPHTLSPH>;

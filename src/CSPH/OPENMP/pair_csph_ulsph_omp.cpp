@@ -17,8 +17,25 @@
 
 #include "pair_csph_ulsph_omp.h"
 
-#include "pair_csph_omp_impl.h"
+#include "pair_csph_force_pass_omp.h"
+
+#include "comm.h"
+#include "error.h"
 
 namespace LAMMPS_NS {
 template class PairCSPHOMP<PairCSPHULSPH>;
 }    // namespace LAMMPS_NS
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void PairCSPHULSPHOMP::init_style()
+{
+  PairCSPHULSPH::init_style();
+  if (stabilisation_eta() > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "{}: the passes of the eta stabilisation run on one thread (only the other "
+                   "forms split the force pass over threads)",
+                   command());
+}

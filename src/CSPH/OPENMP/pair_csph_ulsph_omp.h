@@ -29,10 +29,12 @@ PairStyle(csph/ulsph/omp,PairCSPHULSPHOMP);
 
 namespace LAMMPS_NS {
 
-// updated Lagrangian CSPH, direct form with the force pass on OpenMP threads (pair_csph_omp.h)
+// updated Lagrangian CSPH with the force pass on OpenMP threads (pair_csph_omp.h); the passes
+// of the paper's eta form stay on one thread, which init_style() says
 class PairCSPHULSPHOMP : public PairCSPHOMP<PairCSPHULSPH> {
  public:
   PairCSPHULSPHOMP(class LAMMPS *lmp) : PairCSPHOMP<PairCSPHULSPH>(lmp) {}
+  void init_style() override;
 };
 
 }    // namespace LAMMPS_NS

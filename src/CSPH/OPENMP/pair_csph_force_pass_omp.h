@@ -15,10 +15,11 @@
    Contributing authors: CSPH developers
 ------------------------------------------------------------------------- */
 
-// Member definitions of PairCSPHOMP (pair_csph_omp.h), for the .cpp files of the /omp styles.
+// Member definitions of PairCSPHOMP (pair_csph_omp.h), for the .cpp files of the /omp styles:
+// the force pass of pair_csph_force_pass.h on threads.
 
-#ifndef LMP_PAIR_CSPH_OMP_IMPL_H
-#define LMP_PAIR_CSPH_OMP_IMPL_H
+#ifndef LMP_PAIR_CSPH_FORCE_PASS_OMP_H
+#define LMP_PAIR_CSPH_FORCE_PASS_OMP_H
 
 #include "pair_csph_omp.h"
 
@@ -43,7 +44,6 @@ template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
   PairCSPHOMP *pair;
   ThrData *thr;
   double **forces;
-  double increment = 0.0;
   std::vector<double> &offsets;
   int inverted_atom = -1;
   double inverted_J = 0.0;
@@ -72,7 +72,9 @@ template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
    reduce_thr the energy and the virial (f dot r included)
 ------------------------------------------------------------------------- */
 
-template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
+template <class Base>
+template <class Form>
+void PairCSPHOMP<Base>::threaded_pass(const Form &form, int eflag, int vflag)
 {
   const int nlocal = this->atom->nlocal;
   const int nall = nlocal + this->atom->nghost;
@@ -83,7 +85,8 @@ template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
   inverted_J.assign(nthreads, 0.0);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nlocal, nall, nthreads, hourglass)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(form, eflag, vflag, nlocal, nall, nthreads, \
+                                                 hourglass)
 #endif
   {
     int from, to, tid;
@@ -93,9 +96,9 @@ template <class Base> void PairCSPHOMP<Base>::direct_pass(int eflag, int vflag)
     ev_setup_thr(eflag, vflag, nall, this->eatom, this->vatom, nullptr, thr);
     ThreadSink sink(this, thr, thread_offsets[tid]);
     if (hourglass)
-      this->template force_pass<false, false, true>(eflag, from, to, sink);
+      this->template force_pass<Form, true>(form, eflag, from, to, sink);
     else
-      this->template force_pass<false, false, false>(eflag, from, to, sink);
+      this->template force_pass<Form, false>(form, eflag, from, to, sink);
     inverted_atom[tid] = sink.inverted_atom;
     inverted_J[tid] = sink.inverted_J;
     thr->timer(Timer::PAIR);
