@@ -55,13 +55,17 @@ def failure_note(run):
 
 
 LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+# the summary of pair csph/ulsph at the end of a run
+UPDATES = re.compile(r"^Pair style \S+: (\d+) reference updates in this run \(.*\), (\d+) rows "
+                     r"rebuilt(?:, (\d+) with renewed weights, (\d+) partners joined and (\d+) "
+                     r"left rows)?")
 PAIR = re.compile(r"^Pair\s+\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)")
 
 
 def read_log(path):
     """the last run's loop time, steps, atoms and pair time; the LAMMPS version; errors"""
     found = {"loop": None, "steps": 0, "atoms": 0, "procs": 1, "pair": None, "version": None,
-             "error": None}
+             "error": None, "updates": None}
     if not os.path.exists(path):
         return found
     with open(path, errors="replace") as log:
@@ -75,6 +79,10 @@ def read_log(path):
             match = PAIR.match(line)
             if match and found["steps"]:
                 found["pair"] = float(match.group(2))
+            match = UPDATES.match(line)
+            if match:    # the last run's: the one the measures come from
+                found["updates"] = {key: int(value or 0) for key, value in zip(
+                    ("updates", "rebuilt", "renewed", "joined", "left"), match.groups())}
             if line.startswith("ERROR") and found["error"] is None:
                 found["error"] = line.strip()
     return found

@@ -30,6 +30,8 @@ def formulations(eta):
 
 
 FORMULATIONS = formulations(ETA_3D)
+# the convected form of the updated Lagrangian: every stencil rebuilt at every update
+CONVECTED = [(f"CUL{n}", f"csph/ulsph gradient convected update {n}") for n in (1, 3, 20)]
 # the 3-D scenes leave out the paper's standard form, which fails there (hard cases, bar), and
 # run its eta form only where it is affordable: fix csph/dt gives it a 4 eta times smaller
 # step (its 1-D zig-zag frequency), 4 times at eta = 1

@@ -8,8 +8,9 @@ import numpy as np
 
 import csph_metrics as metrics
 from runner import Run, here, example, failure_note
-from scenes_common import (ETA_1D, ETA_3D, FORMULATIONS, formulations, bar_run, bar_measure,
-                           cylinder_run, tip_error, energy_and_mode, cylinder_measure)
+from scenes_common import (ETA_1D, ETA_3D, FORMULATIONS, CONVECTED, formulations, bar_run,
+                           bar_measure, cylinder_run, tip_error, energy_and_mode,
+                           cylinder_measure)
 
 
 def verdict(checks):
@@ -38,7 +39,8 @@ def bar_cases(quick):
     every = [bar_run(label, 40, periods=periods, pair=pair, tag="_long") for label, pair in
              (("UL1", "csph/ulsph update 1"), ("UL1 d0", "csph/ulsph update 1 distortion 0"),
               ("PUL1", "csph/ulsph update 1 gradient incremental hourglass 0"),
-              ("PSUL1", f"csph/ulsph update 1 gradient incremental eta {ETA_1D}"))]
+              ("PSUL1", f"csph/ulsph update 1 gradient incremental eta {ETA_1D}"),
+              CONVECTED[0])]
 
     def update_every_step(run):
         error, energy = bar_measure(run)
@@ -62,7 +64,7 @@ def cylinder_cases(runner, quick):
     runs, cases = [], []
     for more_runs, more_cases in (every_step_cases(runner, quick), perturbed_cases(runner, quick),
                                   stiff_and_coarse_cases(runner, quick),
-                                  paper_amplitude_cases(runner)):
+                                  paper_amplitude_cases(runner), cylinder_against_tl(runner)):
         runs += more_runs
         cases += more_cases
     return runs, cases
@@ -148,6 +150,21 @@ def paper_amplitude_cases(runner):
         [("cylinder 1.88 m/s, 4.5 s (update 3 for UL)", r, paper_amplitude) for r in large]
 
 
+def cylinder_against_tl(runner):
+    """every stencil rebuilt every 3 steps at the paper's amplitude, against TL with its
+    hourglass energy: the convected form's tip within 0.05 of the amplitude"""
+    reference = cylinder_run(runner, "TL", 0.081, 1.88, 4.5, pair="csph/tlsph", tag="_large")
+    runs = [cylinder_run(runner, label, 0.081, 1.88, 4.5, pair=pair, tag="_large")
+            for label, pair in CONVECTED if label == "CUL3"]
+
+    def against_tl(run):
+        error, energy, mode = cylinder_measure(run, reference)
+        return standard_checks(run, energy, energy_bound=0.005) + [
+            ("tip error vs TL", error, 0.05, error <= 0.05)]
+    return [reference] + runs, [("cylinder 1.88 m/s, 4.5 s, against TL", r, against_tl)
+                                for r in runs]
+
+
 def stable_without_modes(run):
     return standard_checks(run, *energy_and_mode(run))
 
@@ -159,7 +176,7 @@ def plate_cases(quick):
               ("UL1", "csph/ulsph update 1"), ("UL3", "csph/ulsph update 3"),
               ("UL20", "csph/ulsph update 20"),
               ("UL20 d0.05", "csph/ulsph update 20 distortion 0.05"),
-              ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")]
+              ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")] + CONVECTED
     runs = []
     for label, pair in styles:
         # the paper's eta form fails within one period, at a 4 times shorter step
@@ -182,6 +199,11 @@ def plate_cases(quick):
         tl_period = measures(reference)[0]
         change = abs(period / tl_period - 1.0)
         energy = metrics.drift(run.column("v_etotal"))
+        if run.label.startswith("CUL"):    # every stencil rebuilt: against TL, tighter
+            change = abs(period / measures(runs[1])[0] - 1.0)
+            return standard_checks(run, energy, energy_bound=0.005) + [
+                ("period vs TL", change, 0.01, change <= 0.01),
+                ("1 - last/first amplitude", 1.0 - ratio, 0.03, ratio > 0.97)]
         return standard_checks(run, energy) + [
             ("period vs TL0", change, 0.02, change <= 0.02),
             ("1 - last/first amplitude", 1.0 - ratio, 0.03, ratio > 0.97)]
@@ -196,8 +218,8 @@ def column_cases(runner, quick):
         data = f"column_h{h:.4f}.data"
         runner.shell(["/usr/bin/python3", example("column", "make_column.py"), "--spacing",
                       repr(h), data])
-        for label, pair in (("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
-                            ("UL3", "csph/ulsph update 3")):
+        for label, pair in [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
+                            ("UL3", "csph/ulsph update 3")] + CONVECTED:
             run = Run(f"column_{label}_h{h:.4f}",
                       ["-in", example("cylinder", "in.cylinder"), "-var", "shared",
                        example("cylinder", "bending.shared"), "-var", "data", data,
@@ -224,6 +246,7 @@ def spin_cases():
     """a freely spinning square, one turn"""
     runs = []
     for label, pair in (("TL", "csph/tlsph"), ("UL3 d0", "csph/ulsph update 3 distortion 0"),
+                        CONVECTED[1],
                         ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}"),
                         ("PSUL3 local", f"csph/ulsph update 3 gradient incremental eta "
                                         f"{ETA_3D} hframe local")):
@@ -234,6 +257,18 @@ def spin_cases():
         run.label = label
         runs.append(run)
     return runs, [("free rotation, one turn", r, stable_without_modes) for r in runs]
+
+
+def rebuilds(run):
+    """what the updates of a csph/ulsph run rebuilt, from its log"""
+    counts = run.log.get("updates")
+    if not counts:
+        return ""
+    text = f"; {counts['updates']} updates, {counts['rebuilt']} rows rebuilt"
+    if "convected" in " ".join(run.args):
+        text += (f" ({counts['renewed']} with renewed weights, partners: {counts['joined']} "
+                 f"joined, {counts['left']} left)")
+    return text
 
 
 def hard_cases(runner, quick, info):
@@ -261,6 +296,7 @@ def hard_cases(runner, quick, info):
     csv = ["case,formulation,pass,checks,note"]
     for case, run, checks in cases:
         passed, detail = verdict(checks(run))
+        detail += rebuilds(run)
         note = failure_note(run)
         label = getattr(run, "label", run.name.split("_", 1)[1])
         lines.append(f"| {case} | {label} | {'PASS' if passed else 'FAIL'} | {detail}"

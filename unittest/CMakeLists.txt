@@ -71,6 +71,9 @@ if(BUILD_OMP AND PKG_OPENMP)
                 ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_omp.py ${MPIEXEC_PROGRAM}
                 $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
 endif()
+csph_add_test(CSPH:mpi:flow_round_ranks_restart ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_flow_round.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/flow_round)
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
@@ -87,7 +90,8 @@ foreach(name tlsph ulsph errors)
 endforeach()
 if(TARGET test_csph_kernel)
   add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
-                   test_csph_hessian test_csph_hourglass test_csph_plasticity)
+                   test_csph_hessian test_csph_hourglass test_csph_plasticity
+                   test_csph_convected)
 endif()
 if(TARGET test_csph_dispersion)
   add_dependencies(csph-tests csph_dispersion csph_modes test_csph_dispersion)

@@ -29,6 +29,8 @@
 
 #include "csph_correction.h"
 
+#include <utility>
+
 namespace CSPH {
 
 // the w-weighted least-squares fit of offsets to the rest offsets R_k with given scalar weights:
@@ -73,6 +75,28 @@ inline GradientFit absorb_affine_part(const ActiveDims &active, int n, const Vec
   absorbed = fitted_gradient(active, n, offsets, gradients);
   for (int k = 0; k < n; ++k) rest[k] = absorbed * rest[k];
   return weighted_fit(active, n, rest, weights, gradients);
+}
+
+// A flowing material forgets the arrangement of its particles: after the absorption (f = I) the
+// residuals d_k - R_k are scaled by `keep` in [0, 1], R_k <- d_k - keep (d_k - R_k), and the
+// affine part of the new fit absorbed again. Returns sum_k w_k |d_k - R_k|^2 before (first) and
+// after (second), so that the caller can count the hourglass energy released.
+inline std::pair<double, double> forget_residuals(const ActiveDims &active, int n,
+                                                  const Vec3 *offsets, const double *weights,
+                                                  double keep, Vec3 *rest, Vec3 *gradients,
+                                                  GradientFit &fit, Mat3 &absorbed)
+{
+  const auto squares = [&]() {
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) sum += weights[k] * (offsets[k] - rest[k]).squaredNorm();
+    return sum;
+  };
+  const double before = squares();
+  for (int k = 0; k < n; ++k) rest[k] = offsets[k] - keep * (offsets[k] - rest[k]);
+  Mat3 again;
+  fit = absorb_affine_part(active, n, offsets, weights, rest, gradients, again);
+  absorbed = again * absorbed;
+  return {before, squares()};
 }
 
 // the kernel weight w = V (-W'(r) / r) of a partner of volume V at kernel distance r

@@ -277,7 +277,8 @@ double CSPHStencil::kernel_fit(int j, const Source &source, const std::string &c
   for (int k = 0; k < n; k++)
     for (int d = 0; d < 3; d++)
       row[(CSPHLayout::GRADIENT + d) * capacity + k] = gradient_scratch[k][d];
-  write_hourglass(j, row, source.volumes[j], fit.moment, n, weight_scratch.data());
+  const double coefficient =
+      write_hourglass(j, row, source.volumes[j], fit.moment, n, weight_scratch.data());
   if (source.rule) {
     const CSPHBuiltRow built{n,
                              partners,
@@ -286,6 +287,7 @@ double CSPHStencil::kernel_fit(int j, const Source &source, const std::string &c
                              volume_scratch.data(),
                              gradient_scratch.data(),
                              weight_scratch.data(),
+                             coefficient,
                              support,
                              &command};
     source.rule->extra_weights(j, built, row);
@@ -317,15 +319,24 @@ double *CSPHStencil::start_row(int j, int n, const int *partners)
 
 /* ---------------------------------------------------------------------- */
 
-void CSPHStencil::write_hourglass(int j, double *row, double volume, const Mat3 &moment, int n,
-                                  const double *scalar_weights)
+double CSPHStencil::write_hourglass(int j, double *row, double volume, const Mat3 &moment, int n,
+                                    const double *scalar_weights)
+{
+  if (!rows.hourglass) return 0.0;
+  const double c =
+      CSPH::hourglass_coefficient(client.hourglass_stiffness(j), volume, moment, active.count());
+  write_scaled_hourglass(j, row, c, moment, n, scalar_weights);
+  return c;
+}
+
+void CSPHStencil::write_scaled_hourglass(int j, double *row, double coefficient, const Mat3 &moment,
+                                         int n, const double *scalar_weights)
 {
   if (!rows.hourglass) return;
   const int capacity = store->capacity();
-  const double c =
-      CSPH::hourglass_coefficient(client.hourglass_stiffness(j), volume, moment, active.count());
-  for (int k = 0; k < n; k++) row[rows.hourglass_weight() * capacity + k] = c * scalar_weights[k];
-  Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = c * moment;
+  for (int k = 0; k < n; k++)
+    row[rows.hourglass_weight() * capacity + k] = coefficient * scalar_weights[k];
+  Eigen::Map<CSPH::RowMajor3>(store->values(j) + CSPHLayout::SCALED_MOMENT) = coefficient * moment;
 }
 
 /* ----------------------------------------------------------------------

@@ -41,6 +41,7 @@ class CSPHBuiltRow {
   const double *volumes;
   const CSPH::Vec3 *gradients;
   const double *scalar_weights;    // w_k of the fit (csph_correction.h)
+  double hourglass_coefficient;    // c of the hourglass weights c w_k (csph_hourglass.h)
   double support;
   const std::string *command;    // the build's command, for error messages
 };
@@ -140,11 +141,14 @@ class CSPHStencil : protected Pointers {
   // the number of rows kept (partial rebuilds, or a rule that fits rows)
   int build(const Source &, const std::string &command);
   // for a CSPHRowRule that fits rows: the row of weights to fill for owned atom j with these
-  // partners, and its hourglass weights and moment from the scalar weights of its fit; below
-  // RCOND_MIN a fit is an error, below RCOND_WARN it is counted as ill-conditioned
+  // partners, and its hourglass weights and moment from the scalar weights of its fit with the
+  // coefficient c of csph_hourglass.h (returned) or a given one; below RCOND_MIN a fit is an
+  // error, below RCOND_WARN it is counted as ill-conditioned
   double *start_row(int j, int n, const int *partners);
-  void write_hourglass(int j, double *row, double volume, const CSPH::Mat3 &moment, int n,
-                       const double *scalar_weights);
+  double write_hourglass(int j, double *row, double volume, const CSPH::Mat3 &moment, int n,
+                         const double *scalar_weights);
+  void write_scaled_hourglass(int j, double *row, double coefficient, const CSPH::Mat3 &moment,
+                              int n, const double *scalar_weights);
   void check_condition(int j, double rcond, int n, const std::string &command) const;
   static constexpr double RCOND_MIN = 1.0e-8;
   static constexpr double RCOND_WARN = 1.0e-4;

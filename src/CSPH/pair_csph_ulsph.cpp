@@ -34,7 +34,7 @@
 using namespace LAMMPS_NS;
 
 // the forms by name, in the order of messages and restart files; the first is the default
-static const char *const FORMS[] = {"direct", "incremental", "convected"};
+static const char *const FORMS[] = {"convected", "direct", "incremental"};
 static constexpr int NFORMS = 3;
 static constexpr int DEFAULT_UPDATE = 20;
 
@@ -42,8 +42,8 @@ static constexpr int DEFAULT_UPDATE = 20;
 
 PairCSPHULSPH::PairCSPHULSPH(LAMMPS *lmp) :
     PairCSPH(lmp), update_every(DEFAULT_UPDATE), last_update(0), updates_this_run(0),
-    rebuilt_this_run(0), kept_this_run(0), renewed_this_run(0), updates_total(0.0),
-    rebuilt_total(0.0), renewed_total(0.0)
+    rebuilt_this_run(0), kept_this_run(0), renewed_this_run(0), added_this_run(0),
+    dropped_this_run(0), updates_total(0.0), rebuilt_total(0.0), renewed_total(0.0)
 {
   choose_form(FORMS[0]);
   hourglass_yield = form->default_hourglass_yield();
@@ -187,6 +187,7 @@ void PairCSPHULSPH::setup()
 {
   PairCSPH::setup();
   updates_this_run = rebuilt_this_run = kept_this_run = renewed_this_run = 0;
+  added_this_run = dropped_this_run = 0;
 }
 
 CSPHRowRule *PairCSPHULSPH::row_rule()
@@ -224,6 +225,8 @@ void PairCSPHULSPH::update_reference()
   rebuilt_total += double(rebuilt.rows);
   kept_this_run += rebuilt.kept;
   renewed_this_run += rebuilt.renewed;
+  added_this_run += rebuilt.added;
+  dropped_this_run += rebuilt.dropped;
   renewed_total += double(rebuilt.renewed);
 }
 
@@ -232,8 +235,10 @@ void PairCSPHULSPH::update_reference()
 void PairCSPHULSPH::finish()
 {
   if (comm->me != 0) return;
-  const std::string renewed =
-      form->renews_weights() ? fmt::format(", {} with renewed weights", renewed_this_run) : "";
+  const std::string renewed = form->renews_weights()
+      ? fmt::format(", {} with renewed weights, {} partners joined and {} left rows",
+                    renewed_this_run, added_this_run, dropped_this_run)
+      : "";
   utils::logmesg(lmp,
                  "{}: {} reference updates in this run ({}), {} rows rebuilt{}, {} kept (new "
                  "stencil ill-conditioned)\n",

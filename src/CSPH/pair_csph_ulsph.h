@@ -70,6 +70,7 @@ class PairCSPHULSPH : public PairCSPH {
   std::unique_ptr<class CSPHULForm> form;
   bigint last_update;    // step of the last reference update
   bigint updates_this_run, rebuilt_this_run, kept_this_run, renewed_this_run;
+  bigint added_this_run, dropped_this_run;
   double updates_total, rebuilt_total, renewed_total;    // since the style was created
 
   void choose_form(const std::string &name);

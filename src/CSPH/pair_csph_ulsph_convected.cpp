@@ -25,6 +25,8 @@
 #include "fix_csph_partners.h"
 #include "pair_csph_force_pass.h"
 
+#include <cmath>
+
 using namespace LAMMPS_NS;
 using CSPH::ConstMapRow;
 using CSPH::MapRow;
@@ -32,53 +34,67 @@ using CSPH::Mat3;
 using CSPH::Vec3;
 
 // the log-stretch of a stencil since its weights were renewed past which they are renewed
-static constexpr double DEFAULT_REWEIGHT = 0.3;
+static constexpr double DEFAULT_REWEIGHT = 0.5;
+// the plastic strain over which a flowing particle forgets the residuals of its partners
+static constexpr double DEFAULT_MEMORY = 0.05;
+// a new row replaces the old one only when its fit is this well conditioned and the affine part
+// it absorbs this small (Frobenius norm of A - I): a stencil squashed against a wall, or nearly
+// flat, would otherwise turn the rest offsets with an ill-determined A
+static constexpr double RCOND_ACCEPT = 1.0e-2;
+static constexpr double ABSORB_ACCEPT = 0.1;
+// a partner leaves a row only when it is this fraction of the support beyond it
+static constexpr double LEAVE_MARGIN = 0.2;
 
 /* ---------------------------------------------------------------------- */
 
 CSPHULConvected::CSPHULConvected(LAMMPS *lmp, PairCSPH &owner, const CSPH::ActiveDims &active_) :
-    CSPHULForm(lmp, owner), active(active_), reweight(DEFAULT_REWEIGHT), renewed(0),
-    rebuilding(false)
+    CSPHULForm(lmp, owner), active(active_), reweight(DEFAULT_REWEIGHT), memory(DEFAULT_MEMORY),
+    renewed(0), added(0), dropped(0), rebuilding(false)
 {
 }
 
 bool CSPHULConvected::parse(const std::string &key, const std::string &value, int iarg)
 {
-  if (key != "reweight") return false;
-  reweight = nonnegative(key, value, iarg);
+  if (key == "reweight")
+    reweight = nonnegative(key, value, iarg);
+  else if (key == "memory")
+    memory = value == "none" ? 0.0 : nonnegative(key, value, iarg, true);
+  else
+    return false;
   return true;
 }
 
 std::string CSPHULConvected::settings_text() const
 {
-  return fmt::format("reweight {}", reweight);
+  return fmt::format("reweight {} memory {}", reweight,
+                     memory > 0.0 ? fmt::format("{}", memory) : "none");
 }
 
 void CSPHULConvected::write_settings(FILE *fp) const
 {
-  fwrite(&reweight, sizeof(double), 1, fp);
+  const double values[2] = {reweight, memory};
+  fwrite(values, sizeof(double), 2, fp);
 }
 
 void CSPHULConvected::read_settings(FILE *fp)
 {
-  read_values(fp, &reweight, 1);
-}
-
-// a plastic material limits the penalty as csph/tlsph does
-double CSPHULConvected::default_hourglass_yield() const
-{
-  return CSPH::DEFAULT_HOURGLASS_YIELD;
+  double values[2];
+  read_values(fp, values, 2);
+  reweight = values[0];
+  memory = values[1];
 }
 
 /* ----------------------------------------------------------------------
-   per particle F_r (9) and the stretch Q of its stencil since its weights
-   were renewed (9); per partner the rest offset (3) and the weight (1)
+   per particle F_r (9), the stretch Q of its stencil since its weights were
+   renewed (9), its plastic strain at the last rebuild (1) and its
+   hourglass coefficient (1); per partner the rest offset (3) and the
+   weight (1)
 ------------------------------------------------------------------------- */
 
 void CSPHULConvected::declare(CSPHLayout &rows) const
 {
   rows.form_planes = 4;
-  rows.form_values = 18;
+  rows.form_values = 20;
 }
 
 void CSPHULConvected::begin_reference()
@@ -88,6 +104,8 @@ void CSPHULConvected::begin_reference()
   for (int i = 0; i < atom->nlocal; i++) {
     MapRow(partners.values(i) + at).setIdentity();
     MapRow(partners.values(i) + at + 9).setIdentity();
+    partners.values(i)[at + 18] = 0.0;
+    partners.values(i)[at + 19] = 0.0;
   }
 }
 
@@ -127,7 +145,7 @@ void CSPHULConvected::forward_deformation()
 
 CSPHULForm::Rebuilt CSPHULConvected::rebuild()
 {
-  renewed = 0;
+  renewed = added = dropped = 0;
   CSPHStencil::Source current;
   current.search = current.fit = atom->x;
   current.volumes = atom->vfrac;
@@ -138,7 +156,12 @@ CSPHULForm::Rebuilt CSPHULConvected::rebuild()
   const bigint local = pair.stencil().build(current, pair.command());
   rebuilding = false;
   MPI_Allreduce(&local, &counts.kept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&renewed, &counts.renewed, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const bigint mine[3] = {renewed, added, dropped};
+  bigint all[3] = {0, 0, 0};
+  MPI_Allreduce(mine, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
+  counts.renewed = all[0];
+  counts.added = all[1];
+  counts.dropped = all[2];
   counts.rows = atom->natoms - counts.kept;
   return counts;
 }
@@ -153,12 +176,12 @@ double CSPHULConvected::fit(int j, const CSPHFound &found, bool, bool &stored)
   const int stretch_at = pair.stencil().layout().form_state() + 9;
   const Mat3 pushed = push_state(j) * ConstMapRow(pair.stencil().values(j) + stretch_at);
   Mat3 stretch = pushed;
-  convect_row(j, found, stretch);
-  const double rcond = write_row(j, stretch, false);
-  if (rcond >= CSPHStencil::RCOND_WARN) return rcond;
+  const bool renew = convect_row(j, found, stretch);
+  const double rcond = write_row(j, stretch, false, renew);
+  if (rcond > 0.0) return rcond;
   stored = false;
   keep_row();
-  return write_row(j, pushed, true);
+  return write_row(j, pushed, true, false);
 }
 
 /* ----------------------------------------------------------------------
@@ -183,11 +206,15 @@ Mat3 CSPHULConvected::push_state(int j)
   old.offsets.resize(row.n);
   old.weights.resize(row.n);
   const int at = rows.form_weights();
+  old.hourglass_energy = 0.0;
   for (int k = 0; k < row.n; k++) {
     const Vec3 R(row.weight(k, at), row.weight(k, at + 1), row.weight(k, at + 2));
     old.rest[k] = f * R;
     old.weights[k] = row.weight(k, at + 3);
     old.offsets[k] = active.project(Vec3::Map(atom->x[row.index[k]]) - Vec3::Map(atom->x[j]));
+    if (rows.hourglass)
+      old.hourglass_energy += 0.5 * row.weight(k, rows.hourglass_weight()) *
+          (old.offsets[k] - old.rest[k]).squaredNorm();
   }
   return f;
 }
@@ -198,44 +225,68 @@ Mat3 CSPHULConvected::push_state(int j)
    renewed from the rest offsets, and the stretch starts again
 ------------------------------------------------------------------------- */
 
-void CSPHULConvected::convect_row(int j, const CSPHFound &found, Mat3 &stretch)
+bool CSPHULConvected::convect_row(int j, const CSPHFound &found, Mat3 &stretch)
 {
   const double support = pair.support(atom->type[j]);
   const CSPH::Kernel at = pair.kernel_function().at_support(support);
-  rest.resize(found.n);
-  offsets.resize(found.n);
-  weights.resize(found.n);
-  partners_scratch.assign(found.index, found.index + found.n);
+  rest.clear();
+  offsets.clear();
+  weights.clear();
+  partners_scratch.clear();
   size_t o = 0;
+  bigint kept = 0;
   for (int k = 0; k < found.n; k++) {
     const tagint id = atom->tag[found.index[k]];
     while (o < old.ids.size() && old.ids[o] < id) o++;
-    offsets[k] = found.fit_offsets[k];
-    if (o < old.ids.size() && old.ids[o] == id) {
-      rest[k] = old.rest[o];
-      weights[k] = old.weights[o];
-    } else {
-      rest[k] = offsets[k];
-      weights[k] =
-          CSPH::kernel_weight(at, support, found.distances[k], atom->vfrac[found.index[k]]);
-    }
+    const bool stays = o < old.ids.size() && old.ids[o] == id;
+    // the search reaches LEAVE_MARGIN beyond the support: a partner stays until it is that far
+    // out, one joins only within the support, so that one at its edge does not come and go
+    // with every small oscillation
+    if (!stays && found.distances[k] >= support) continue;
+    partners_scratch.push_back(found.index[k]);
+    offsets.push_back(found.fit_offsets[k]);
+    rest.push_back(stays ? old.rest[o] : found.fit_offsets[k]);
+    weights.push_back(
+        stays ? old.weights[o]
+              : CSPH::kernel_weight(at, support, found.distances[k], atom->vfrac[found.index[k]]));
+    kept += stays;
   }
-  if (reweight > 0.0 && !CSPH::log_stretch_exceeds(stretch, reweight)) return;
-  for (int k = 0; k < found.n; k++)
-    weights[k] = CSPH::kernel_weight(at, support, rest[k].norm(), atom->vfrac[found.index[k]]);
+  added += bigint(partners_scratch.size()) - kept;
+  dropped += bigint(old.ids.size()) - kept;
+  if (reweight > 0.0 && !CSPH::log_stretch_exceeds(stretch, reweight)) return false;
+  for (size_t k = 0; k < rest.size(); k++)
+    weights[k] = CSPH::kernel_weight(at, support, rest[k].norm(), atom->vfrac[partners_scratch[k]]);
   stretch.setIdentity();
   renewed++;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   a rebuild searches beyond the support, so that partners stay until they
+   are LEAVE_MARGIN beyond it
+------------------------------------------------------------------------- */
+
+double CSPHULConvected::support(int, double type_support) const
+{
+  return rebuilding ? (1.0 + LEAVE_MARGIN) * type_support : type_support;
+}
+
+double CSPHULConvected::list_margin() const
+{
+  return LEAVE_MARGIN * pair.largest_support();
 }
 
 /* ---------------------------------------------------------------------- */
 
-void CSPHULConvected::extra_weights(int, const CSPHBuiltRow &built, double *row)
+void CSPHULConvected::extra_weights(int j, const CSPHBuiltRow &built, double *row)
 {
-  const int capacity = pair.stencil().capacity(), at = pair.stencil().layout().form_weights();
+  CSPHStencil &stencil = pair.stencil();
+  const int capacity = stencil.capacity(), at = stencil.layout().form_weights();
   for (int k = 0; k < built.n; k++) {
     for (int d = 0; d < 3; d++) row[(at + d) * capacity + k] = built.fit_offsets[k][d];
     row[(at + 3) * capacity + k] = built.scalar_weights[k];
   }
+  stencil.values(j)[stencil.layout().form_state() + 19] = built.hourglass_coefficient;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -250,22 +301,29 @@ void CSPHULConvected::keep_row()
 
 /* ----------------------------------------------------------------------
    the row of owned atom j from rest, offsets and weights, with the affine
-   part of the fit absorbed; returns the reciprocal condition of the fit,
-   and writes nothing below RCOND_WARN unless the row is required (a kept
-   row: then only a singular fit is an error)
+   part of the fit absorbed; returns the reciprocal condition of the fit. A
+   new row that is not accepted is not written (returns 0); a required one
+   (the old row, kept) is, and only a singular fit is an error
 ------------------------------------------------------------------------- */
 
-double CSPHULConvected::write_row(int j, const Mat3 &stretch, bool required)
+double CSPHULConvected::write_row(int j, const Mat3 &stretch, bool required, bool renew)
 {
   const int n = int(partners_scratch.size());
   gradients.resize(n);
   Mat3 absorbed;
-  const CSPH::GradientFit fit = CSPH::absorb_affine_part(active, n, offsets.data(), weights.data(),
-                                                         rest.data(), gradients.data(), absorbed);
-  if (!required && fit.rcond < CSPHStencil::RCOND_WARN) return fit.rcond;
+  CSPH::GradientFit fit = CSPH::absorb_affine_part(active, n, offsets.data(), weights.data(),
+                                                   rest.data(), gradients.data(), absorbed);
+  const bool accepted =
+      fit.rcond >= RCOND_ACCEPT && (absorbed - Mat3::Identity()).norm() <= ABSORB_ACCEPT;
+  if (!required && !accepted) return 0.0;
   CSPHStencil &stencil = pair.stencil();
-  stencil.check_condition(j, fit.rcond, n, pair.command());
   const CSPHLayout &rows = stencil.layout();
+  double *values = stencil.values(j);
+  double &coefficient = values[rows.form_state() + 19];
+  if (renew && rows.hourglass) coefficient = renewed_coefficient(j, fit);
+  Mat3 absorbed_all = absorbed;
+  const double released = forget(j, coefficient, fit, absorbed_all);
+  stencil.check_condition(j, fit.rcond, n, pair.command());
   double *row = stencil.start_row(j, n, partners_scratch.data());
   const int capacity = stencil.capacity(), at = rows.form_weights();
   for (int k = 0; k < n; k++) {
@@ -275,9 +333,55 @@ double CSPHULConvected::write_row(int j, const Mat3 &stretch, bool required)
     }
     row[(at + 3) * capacity + k] = weights[k];
   }
-  stencil.write_hourglass(j, row, atom->vfrac[j], fit.moment, n, weights.data());
-  MapRow(stencil.values(j) + rows.form_state() + 9) = absorbed * stretch;
+  stencil.write_scaled_hourglass(j, row, coefficient, fit.moment, n, weights.data());
+  MapRow(values + rows.form_state() + 9) = absorbed_all * stretch;
+  if (pair.material(atom->type[j]).plastic()) {
+    double *plastic = values + rows.plastic_values();
+    plastic[10] += released;
+    values[rows.form_state() + 18] = CSPH::plastic_strain(plastic);
+  }
   return fit.rcond;
+}
+
+/* ----------------------------------------------------------------------
+   the hourglass coefficient of a row whose weights are renewed: that of
+   csph_hourglass.h for the new stencil, scaled so that the row keeps its
+   hourglass energy (the particles sit near the equilibrium of the old
+   weights, and the new ones would otherwise find them above it, measured on
+   the twisting column), within a factor of 2 of it
+------------------------------------------------------------------------- */
+
+double CSPHULConvected::renewed_coefficient(int j, const CSPH::GradientFit &fit) const
+{
+  const double geometric = CSPH::hourglass_coefficient(pair.hourglass_stiffness(j), atom->vfrac[j],
+                                                       fit.moment, active.count());
+  double squares = 0.0;
+  for (size_t k = 0; k < rest.size(); k++)
+    squares += weights[k] * (offsets[k] - rest[k]).squaredNorm();
+  if (!(squares > 0.0) || !(old.hourglass_energy > 0.0)) return geometric;
+  const double kept = 2.0 * old.hourglass_energy / squares;
+  return std::min(2.0 * geometric, std::max(0.5 * geometric, kept));
+}
+
+/* ----------------------------------------------------------------------
+   a plastic particle that flowed by de_p since its last rebuild keeps the
+   fraction exp(-de_p / memory) of its residuals; returns the hourglass
+   energy released (counted as plastic work)
+------------------------------------------------------------------------- */
+
+double CSPHULConvected::forget(int j, double coefficient, CSPH::GradientFit &fit, Mat3 &absorbed)
+{
+  if (memory <= 0.0 || !pair.material(atom->type[j]).plastic()) return 0.0;
+  const CSPHLayout &rows = pair.stencil().layout();
+  const double *values = pair.stencil().values(j);
+  const double flowed =
+      CSPH::plastic_strain(values + rows.plastic_values()) - values[rows.form_state() + 18];
+  if (!(flowed > 0.0)) return 0.0;
+  const int n = int(partners_scratch.size());
+  const auto [before, after] =
+      CSPH::forget_residuals(active, n, offsets.data(), weights.data(), std::exp(-flowed / memory),
+                             rest.data(), gradients.data(), fit, absorbed);
+  return 0.5 * coefficient * (before - after);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -25,16 +25,16 @@ namespace LAMMPS_NS {
 // gradient convected: F = f F_r with every stencil rebuilt in the current configuration at
 // every update, the rest offsets of the partners that stay carried forward (csph_convected.h),
 // the affine part of each new fit absorbed, and a plastic state pushed forward to every new
-// reference. Per particle it keeps F_r and the stretch of its stencil since its weights were
-// renewed; per partner its rest offset and scalar weight.
+// reference. Per particle it keeps F_r, the stretch of its stencil since its weights were
+// renewed, its plastic strain at the last rebuild and its hourglass coefficient (renewed with
+// the weights); per partner its rest offset and scalar weight.
 class CSPHULConvected : public CSPHULForm {
  public:
   CSPHULConvected(class LAMMPS *, PairCSPH &, const CSPH::ActiveDims &);
   const char *name() const override { return "convected"; }
   bool parse(const std::string &, const std::string &, int) override;
-  static std::vector<std::string> keyword_list() { return {"reweight"}; }
+  static std::vector<std::string> keyword_list() { return {"reweight", "memory"}; }
   std::string settings_text() const override;
-  double default_hourglass_yield() const override;
   void declare(CSPHLayout &) const override;
   void begin_reference() override;
   Rebuilt rebuild() override;
@@ -50,22 +50,28 @@ class CSPHULConvected : public CSPHULForm {
   // CSPHRowRule: the rows of its rebuilds are this form's own fit; the first build, a kernel
   // fit in the initial configuration, keeps its offsets and weights as rest offsets and weights
   bool fits_rows() const override { return rebuilding; }
+  double support(int j, double type_support) const override;
   double fit(int j, const CSPHFound &, bool keep_poor, bool &stored) override;
   void extra_weights(int j, const CSPHBuiltRow &, double *row) override;
 
  protected:
   bool updates() const override { return false; }
+  double list_margin() const override;
 
  private:
   const CSPH::ActiveDims &active;
   double reweight;    // renew the weights past this log-stretch of the stencil, 0: always
-  bigint renewed;     // rows whose weights were renewed at the last update (this process)
+  double memory;    // plastic strain over which a flowing particle forgets its residuals, 0: never
+  // at the last update on this process: rows whose weights were renewed, partners that joined
+  // a row and that left one
+  bigint renewed, added, dropped;
   bool rebuilding;
   struct OldRow {    // a row before its rebuild
     std::vector<tagint> ids;
     std::vector<CSPH::Vec3> rest, offsets;
     std::vector<int> index;
     std::vector<double> weights;
+    double hourglass_energy;    // at the current positions
   } old;
   std::vector<CSPH::Vec3> rest, offsets, gradients;
   std::vector<double> weights;
@@ -73,8 +79,10 @@ class CSPHULConvected : public CSPHULForm {
 
   CSPH::Mat3 push_state(int j);
   void keep_row();
-  void convect_row(int j, const CSPHFound &, CSPH::Mat3 &stretch);
-  double write_row(int j, const CSPH::Mat3 &stretch, bool required);
+  bool convect_row(int j, const CSPHFound &, CSPH::Mat3 &stretch);
+  double write_row(int j, const CSPH::Mat3 &stretch, bool required, bool renew);
+  double forget(int j, double coefficient, CSPH::GradientFit &, CSPH::Mat3 &absorbed);
+  double renewed_coefficient(int j, const CSPH::GradientFit &) const;
 };
 
 }    // namespace LAMMPS_NS

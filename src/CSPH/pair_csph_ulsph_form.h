@@ -60,6 +60,8 @@ class CSPHULForm : protected Pointers, public CSPHRowRule {
     bigint rows = 0;       // rows of weights rebuilt on all processes
     bigint kept = 0;       // rows kept as they were (their new stencil was ill-conditioned)
     bigint renewed = 0;    // rows whose scalar weights were renewed (renews_weights())
+    bigint added = 0;      // partners that joined a row, and that left one (renews_weights())
+    bigint dropped = 0;
   };
   // whether its rebuilds keep the scalar weights of the partners that stay, renewing them
   // only past a stretch

@@ -43,7 +43,8 @@ TEST_F(CSPHErrors, PairStyleArguments)
                  "hourglass/yield must be a fraction of the yield stress > 0 or none");
     expect_error("pair_style csph/ulsph gradient incremental eta -0.3",
                  "eta must be >= 0 and finite, got -0.3");
-    expect_error("pair_style csph/ulsph distortion -1", "distortion must be >= 0 and finite");
+    expect_error("pair_style csph/ulsph gradient direct distortion -1",
+                 "distortion must be >= 0 and finite");
     expect_error("pair_style csph/ulsph gradient total",
                  "unknown gradient total; expected convected, direct or incremental");
     expect_error("pair_style csph/ulsph update -1", "update interval must be >= 0");
@@ -53,11 +54,13 @@ TEST_F(CSPHErrors, PairStyleArguments)
                  "unknown hframe body; expected lab or local");
     expect_error("pair_style csph/ulsph gradient incremental adaptive inf",
                  "Expected floating point parameter instead of 'inf'");
-    expect_error("pair_style csph/ulsph gradient convected reweight -0.2",
-                 "reweight must be >= 0 and finite, got -0.2");
+    expect_error("pair_style csph/ulsph reweight -0.2", "reweight must be >= 0 and finite, got -0.2");
+    expect_error("pair_style csph/ulsph memory 0", "memory must be positive and finite, got 0");
+    expect_error("pair_style csph/ulsph memory abc",
+                 "Expected floating point parameter instead of 'abc'");
     expect_error("pair_style csph/ulsph bogus 1",
                  "expected kernel, active, hourglass, hourglass/yield, update, gradient, "
-                 "distortion, adaptive, eta, hscale, hframe, scale_support or reweight");
+                 "reweight, memory, distortion, adaptive, eta, hscale, hframe or scale_support");
 }
 
 // pair_style hybrid takes one csph sub-style (they would share the partner
@@ -82,13 +85,16 @@ TEST_F(CSPHErrors, UpdatedLagrangianForms)
 {
     body();
     const std::vector<std::pair<std::string, std::string>> at_once = {
-        {"csph/ulsph eta 0.3", "eta belongs to gradient incremental, not direct"},
-        {"csph/ulsph adaptive 0.01", "adaptive belongs to gradient incremental, not direct"},
+        {"csph/ulsph eta 0.3", "eta belongs to gradient incremental, not convected"},
+        {"csph/ulsph gradient direct adaptive 0.01",
+         "adaptive belongs to gradient incremental, not direct"},
         {"csph/ulsph scale_support yes", "scale_support belongs to gradient incremental"},
         {"csph/ulsph gradient incremental distortion 0.1",
          "distortion belongs to gradient direct, not incremental"},
         {"csph/ulsph gradient convected eta 0.3", "eta belongs to gradient incremental, not convected"},
-        {"csph/ulsph reweight 0.3", "reweight belongs to gradient convected, not direct"}};
+        {"csph/ulsph distortion 0.3", "distortion belongs to gradient direct, not convected"},
+        {"csph/ulsph gradient direct memory 0.1",
+         "memory belongs to gradient convected, not direct"}};
     for (const auto &[style, message] : at_once)
         expect_error("pair_style " + style, message);
     const std::vector<std::pair<std::string, std::string>> at_run = {

@@ -55,6 +55,7 @@ protected:
         EXPECT_NE(pair, nullptr);
         return pair ? pair->settings_text() : "";
     }
+    void rotate_through_updates(const std::string &style);
     int partners_of(int id)
     {
         const int i = lmp->atom->map(id);
@@ -104,8 +105,9 @@ TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
 TEST_F(ULSPH, AffineMotionStaysExactAcrossUpdates)
 {
     for (const char *style :
-         {"csph/ulsph update 1 distortion 0", "csph/ulsph update 1 gradient incremental",
-          "csph/ulsph update 1 gradient incremental eta 0.3"}) {
+         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient incremental",
+          "csph/ulsph update 1 gradient incremental eta 0.3",
+          "csph/ulsph update 1 gradient convected"}) {
         command("clear");
         make_block(6, 6, 6, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -129,7 +131,8 @@ TEST_F(ULSPH, AffineMotionStaysExactAcrossUpdates)
 TEST_F(ULSPH, UpdateRebuildsPartnersInCurrentConfiguration)
 {
     for (const char *style :
-         {"csph/ulsph update 1 distortion 0.3", "csph/ulsph update 1 gradient incremental"}) {
+         {"csph/ulsph update 1 gradient direct distortion 0.3",
+          "csph/ulsph update 1 gradient incremental"}) {
         command("clear");
         make_block(7, 7, 7, 0.0);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -151,7 +154,8 @@ TEST_F(ULSPH, UpdateRebuildsPartnersInCurrentConfiguration)
 TEST_F(ULSPH, DirectFormRebuildsDistortedStencilsOnly)
 {
     make_block(7, 7, 7, 0.0);
-    commands({"pair_style csph/ulsph update 1 distortion 0.2", NEOHOOKEAN, "run 0 post no"});
+    commands({"pair_style csph/ulsph update 1 gradient direct distortion 0.2", NEOHOOKEAN,
+              "run 0 post no"});
     const int centre = 1 + 3 + 7 * 3 + 49 * 3;
     Mat3 A           = Mat3::Identity();
     A(0, 0)          = 1.15; // ln 1.15 = 0.14: below the threshold
@@ -178,7 +182,8 @@ TEST_F(ULSPH, DirectFormRebuildsDistortedStencilsOnly)
 TEST_F(ULSPH, WiderRowsKeepTheOtherRows)
 {
     make_block(11, 7, 7, 0.0);
-    commands({"pair_style csph/ulsph update 1 distortion 0.2", NEOHOOKEAN, "run 0 post no"});
+    commands({"pair_style csph/ulsph update 1 gradient direct distortion 0.2", NEOHOOKEAN,
+              "run 0 post no"});
     Mat3 squeezed  = Mat3::Identity();
     squeezed(0, 0) = 0.7; // |ln 0.7| = 0.36 > 0.2
     set_positions([&](const Vec3 &X) -> Vec3 {
@@ -212,8 +217,9 @@ TEST_F(ULSPH, WiderRowsKeepTheOtherRows)
 TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 {
     for (const char *style :
-         {"csph/ulsph update 1 distortion 0", "csph/ulsph update 1 gradient incremental",
-          "csph/ulsph update 1 gradient incremental eta 0.3"}) {
+         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient incremental",
+          "csph/ulsph update 1 gradient incremental eta 0.3",
+          "csph/ulsph update 1 gradient convected"}) {
         command("clear");
         make_block(5, 5, 5, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -253,8 +259,17 @@ TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 // stress and force
 TEST_F(ULSPH, RotationThroughUpdatesStaysStressFree)
 {
+    for (const char *style :
+         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient convected"}) {
+        command("clear");
+        rotate_through_updates(style);
+    }
+}
+
+void ULSPH::rotate_through_updates(const std::string &style)
+{
     make_block(5, 5, 5, 0.2);
-    commands({"pair_style csph/ulsph update 1 distortion 0", NEOHOOKEAN, "run 0 post no"});
+    commands({"pair_style " + style, NEOHOOKEAN, "run 0 post no"});
     for (int stage = 1; stage <= 4; stage++) {
         const Mat3 R = rotation(0.4 * stage, 0.3 * stage);
         set_positions([&](const Vec3 &X) -> Vec3 {
@@ -264,10 +279,10 @@ TEST_F(ULSPH, RotationThroughUpdatesStaysStressFree)
         double largest = 0.0;
         for (int i = 0; i < nlocal(); i++)
             largest = std::max(largest, force(i).norm());
-        EXPECT_LT(largest, 1.0e-9 * 1.0e5) << "stage " << stage;
-        EXPECT_LT(std::abs(energy()), 1.0e-12 * 1.0e5 * nlocal()) << "stage " << stage;
+        EXPECT_LT(largest, 1.0e-9 * 1.0e5) << style << ", stage " << stage;
+        EXPECT_LT(std::abs(energy()), 1.0e-12 * 1.0e5 * nlocal()) << style << ", stage " << stage;
     }
-    EXPECT_EQ(counter("rebuilt_rows"), 4.0 * nlocal());
+    EXPECT_EQ(counter("rebuilt_rows"), 4.0 * nlocal()) << style;
 }
 
 // scale_support shrinks the support of a compressed particle with J^(1/3) at an
@@ -356,5 +371,82 @@ TEST_F(ULSPH, EveryKeywordSurvivesRestart)
         EXPECT_EQ(settings(), given) << style;
         run0();
         EXPECT_EQ(settings(), given) << style << ", after a run";
+    }
+}
+
+// the convected form: while the partners stay, a rebuild keeps their weights and carries their
+// rest offsets, so that the forces after any number of rebuilds are those of csph/tlsph to
+// round-off, also for a non-affine deformation (a stretch of 5 to 7 % with a shear and noise:
+// the lattice neighbours at twice the spacing, outside the support, stay outside)
+TEST_F(ULSPH, ConvectedEqualsTotalLagrangianWhilePartnersStay)
+{
+    std::vector<Vec3> reference;
+    for (const std::string style : {"csph/tlsph", "csph/ulsph update 1 gradient convected"}) {
+        command("clear");
+        rng.seed(7);
+        make_block(6, 6, 6, 0.0);
+        commands({"pair_style " + style, NEOHOOKEAN, "run 0 post no"});
+        for (int stage = 1; stage <= 3; stage++) {
+            Mat3 A = (1.04 + 0.01 * stage) * Mat3::Identity();
+            A(0, 1) = 0.02 * stage;
+            set_positions([&](const Vec3 &X) -> Vec3 {
+                return A * X;
+            });
+            for (int i = 0; i < nlocal(); i++)
+                for (int d = 0; d < 3; d++)
+                    lmp->atom->x[i][d] += uniform(-0.01, 0.01);
+            step();
+        }
+        if (reference.empty()) {
+            reference = forces();
+            continue;
+        }
+        EXPECT_EQ(counter("rebuilt_rows"), 3.0 * nlocal());
+        double worst = 0.0, scale = 0.0;
+        for (int i = 0; i < nlocal(); i++) {
+            worst = std::max(worst, (force(i) - reference[i]).norm());
+            scale = std::max(scale, reference[i].norm());
+        }
+        EXPECT_LT(worst, 1.0e-9 * scale);
+    }
+}
+
+// a rebuild of the convected form leaves the strain energy and the stress of every particle
+// as they were, also when partners come and go and the material flows plastically
+TEST_F(ULSPH, ConvectedRebuildKeepsStrainEnergyAndStress)
+{
+    for (const char *material : {NEOHOOKEAN, "pair_coeff * * j2 mu 1.0e5 kappa 1.0e6 yield "
+                                             "3000.0 hardening 1.0e4 support 2.0"}) {
+        command("clear");
+        rng.seed(21);
+        make_block(6, 6, 6, 0.1);
+        commands({"pair_style csph/ulsph update 2 gradient convected", material, "run 0 post no"});
+        // a shear of 0.3 and a squeeze: partners join and leave, the J2 block yields
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return Vec3(X[0] + 0.3 * X[1], X[1], 0.8 * X[2]);
+        });
+        for (int i = 0; i < nlocal(); i++)
+            for (int d = 0; d < 3; d++)
+                lmp->atom->x[i][d] += uniform(-0.05, 0.05);
+        step();    // step 1: no update, the state of this step
+        double **before = peratom("energy stress");
+        std::vector<std::vector<double>> saved(nlocal(), std::vector<double>(7));
+        for (int i = 0; i < nlocal(); i++)
+            for (int c = 0; c < 7; c++)
+                saved[i][c] = before[i][c];
+        const double updates = counter("reference_updates");
+        step();    // step 2: the update rebuilds every row at the same positions
+        EXPECT_EQ(counter("reference_updates"), updates + 1.0);
+        double **after = peratom("energy stress");
+        double worst_energy = 0.0, worst_stress = 0.0, scale = 0.0;
+        for (int i = 0; i < nlocal(); i++) {
+            worst_energy = std::max(worst_energy, std::abs(after[i][0] - saved[i][0]));
+            for (int c = 1; c < 7; c++) {
+                worst_stress = std::max(worst_stress, std::abs(after[i][c] - saved[i][c]));
+                scale = std::max(scale, std::abs(saved[i][c]));
+            }
+        }
+        EXPECT_LT(worst_stress, 1.0e-9 * scale) << material;
+        EXPECT_LT(worst_energy, 1.0e-9 * scale) << material;
     }
 }

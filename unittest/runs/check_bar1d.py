@@ -33,11 +33,14 @@ with tempfile.TemporaryDirectory() as scratch:
         plain[n] = bar(n, "csph/tlsph active x hourglass 0", scratch)
         print(f"TL N {n:4d}: rms error {results[n][0]:.4f}, energy change {results[n][1]:+.3e}; "
               f"without hourglass control {plain[n][0]:.4f}, {plain[n][1]:+.3e}")
-    direct = bar(40, "csph/ulsph active x update 3", scratch)
+    direct = bar(40, "csph/ulsph active x update 3 gradient direct", scratch)
+    convected = bar(40, "csph/ulsph active x update 3", scratch)
     standard = bar(40, "csph/ulsph active x update 3 gradient incremental hourglass 0", scratch)
     stabilised = bar(40, "csph/ulsph active x update 3 gradient incremental eta 0.3", scratch)
 print(f"UL (direct) every 3 steps, N 40: rms error {direct[0]:.4f}, energy change "
       f"{direct[1]:+.3e}")
+print(f"UL (convected, the default) every 3 steps, N 40: rms error {convected[0]:.4f}, energy "
+      f"change {convected[1]:+.3e}")
 print(f"paper's standard UL every 3 steps, N 40: rms error {standard[0]:.4f}, energy change "
       f"{standard[1]:+.3e}")
 print(f"paper's stabilised UL (eta 0.3), N 40: rms error {stabilised[0]:.4f}, "
@@ -59,6 +62,10 @@ for n, (error, drift) in results.items():
                         f"{plain[n][0]} without")
 if not abs(direct[0] - results[40][0]) < 1.0e-4:
     failures.append(f"direct UL rms error {direct[0]} differs from TL {results[40][0]}")
+# every stencil rebuilt every 3 steps: the convected form follows TL
+if not abs(convected[0] - results[40][0]) < 1.0e-3 or not abs(convected[1]) < 3.0e-3:
+    failures.append(f"convected UL rms error {convected[0]} (energy change {convected[1]}) "
+                    f"differs from TL {results[40][0]}")
 # the paper's result: zero-energy modes spoil the standard updated Lagrangian form, the
 # stabilised one matches the total Lagrangian one
 if not standard[0] > 1.0:

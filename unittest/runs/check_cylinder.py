@@ -44,9 +44,9 @@ def largest_difference(a, b):
 failures = []
 STYLES = {"tl": "csph/tlsph", "tl_plain": "csph/tlsph hourglass 0",
           # every row rebuilt at every update, so that rebuilt rows cross ranks and restarts
-          "ul": "csph/ulsph update 3 distortion 0",
+          "ul": "csph/ulsph update 3 gradient direct distortion 0",
           # rare updates take their partners from a list built only at the updates
-          "ul20": "csph/ulsph update 20 distortion 0",
+          "ul20": "csph/ulsph update 20 gradient direct distortion 0",
           "ul_paper": "csph/ulsph update 3 gradient incremental hourglass 0",
           "sul": "csph/ulsph update 3 gradient incremental eta 0.3",
           "sul_local": "csph/ulsph update 3 gradient incremental eta 0.3 hframe local",

@@ -42,7 +42,8 @@ def difference(a, b):
 
 
 failures = []
-forms = {"tlsph": "csph/tlsph", "ulsph direct d0": "csph/ulsph update 3 distortion 0",
+forms = {"tlsph": "csph/tlsph", "ulsph direct d0": "csph/ulsph update 3 gradient direct distortion 0",
+         "ulsph convected": "csph/ulsph update 3 gradient convected",
          "ulsph incremental eta": "csph/ulsph update 3 gradient incremental eta 1.0"}
 with tempfile.TemporaryDirectory() as scratch:
     for label, pair in forms.items():
