@@ -1,11 +1,13 @@
 """The scenes of the benchmark suite, by name, and the 1-D bar. The others live beside it:
 scenes_convergence.py (plate, cantilever, cylinder), scenes_hard.py (the hard cases with their
 pass/fail criteria), scenes_performance.py (cost and memory of the cylinder), scenes_taylor.py
-(the opt-in Taylor bar); scenes_common.py holds what they share. See doc/benchmarks.md for what
+and scenes_flow.py (the opt-in Taylor bar and flow round a disc); scenes_common.py holds what
+they share. See doc/benchmarks.md for what
 the numbers mean."""
 import math
 
 import scenes_convergence as convergence_scenes
+import scenes_flow
 import scenes_hard
 import scenes_performance
 import scenes_taylor
@@ -14,14 +16,14 @@ from runner import failure_note
 from scenes_common import ETA_1D, MACHDYN, formulations, bar_run, bar_measure, finish_scene
 
 ALL = ["bar", "plate", "cantilever", "cylinder", "hard", "performance"]
-OPTIONAL = ["taylor"]    # not run by default: minutes per run at its finest spacing
+OPTIONAL = ["taylor", "flow"]    # not run by default: half an hour at their finest spacings
 
 
 def run_scene(name, runner, quick, info):
     return {"bar": bar, "plate": convergence_scenes.plate,
             "cantilever": convergence_scenes.cantilever, "cylinder": convergence_scenes.cylinder,
             "hard": scenes_hard.hard_cases, "performance": scenes_performance.performance,
-            "taylor": scenes_taylor.taylor}[name](runner, quick, info)
+            "taylor": scenes_taylor.taylor, "flow": scenes_flow.flow}[name](runner, quick, info)
 
 
 # ---------------------------------------------------------------- 1-D bar

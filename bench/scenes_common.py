@@ -20,7 +20,8 @@ ETA_1D, ETA_3D = 0.3, 1.0
 def formulations(eta):
     """CSPH formulations: (label, pair style); the 1-D bar adds "active x". TL0 is the total
     Lagrangian form without hourglass control, TL and UL the package defaults (hourglass 0.25,
-    direct updated Lagrangian), PUL and PSUL the paper's incremental forms"""
+    the convected updated Lagrangian: every stencil rebuilt at every update), PUL and PSUL the
+    paper's incremental forms"""
     return [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
             ("UL3", "csph/ulsph update 3"), ("UL20", "csph/ulsph update 20"),
             ("PUL3", "csph/ulsph update 3 gradient incremental hourglass 0"),
@@ -30,16 +31,17 @@ def formulations(eta):
 
 
 FORMULATIONS = formulations(ETA_3D)
-# the convected form of the updated Lagrangian: every stencil rebuilt at every update
-CONVECTED = [(f"CUL{n}", f"csph/ulsph gradient convected update {n}") for n in (1, 3, 20)]
+# the default updated Lagrangian (convected) with every stencil rebuilt every 1, 3 and 20 steps
+EVERY_STENCIL = [(f"UL{n}", f"csph/ulsph update {n}") for n in (1, 3, 20)]
 # the 3-D scenes leave out the paper's standard form, which fails there (hard cases, bar), and
 # run its eta form only where it is affordable: fix csph/dt gives it a 4 eta times smaller
 # step (its 1-D zig-zag frequency), 4 times at eta = 1
 CYLINDER_FORMS = [f for f in FORMULATIONS if f[0] in ("TL0", "TL", "UL3", "UL20", "PSUL3")]
-# the performance scene adds the updates that rebuild every row (distortion 0), so that the
-# cost of a rebuild shows, and the paper's standard form
+# the performance scene adds the direct form with every row rebuilt (distortion 0), and the
+# paper's standard form
 PERFORMANCE_FORMS = CYLINDER_FORMS + [
-    ("UL3 d0", "csph/ulsph update 3 distortion 0"), ("UL20 d0", "csph/ulsph update 20 distortion 0"),
+    ("DUL3 d0", "csph/ulsph update 3 gradient direct distortion 0"),
+    ("DUL20 d0", "csph/ulsph update 20 gradient direct distortion 0"),
     ("PUL3", dict(FORMULATIONS)["PUL3"]), ("PUL20", dict(FORMULATIONS)["PUL20"]),
     ("PSUL20", dict(FORMULATIONS)["PSUL20"])]
 MACHDYN = [("MACHDYN hg0", 0.0), ("MACHDYN hg10", 10.0)]

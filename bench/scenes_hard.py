@@ -8,7 +8,7 @@ import numpy as np
 
 import csph_metrics as metrics
 from runner import Run, here, example, failure_note
-from scenes_common import (ETA_1D, ETA_3D, FORMULATIONS, CONVECTED, formulations, bar_run,
+from scenes_common import (ETA_1D, ETA_3D, FORMULATIONS, EVERY_STENCIL, formulations, bar_run,
                            bar_measure, cylinder_run, tip_error, energy_and_mode,
                            cylinder_measure)
 
@@ -37,10 +37,10 @@ def bar_cases(quick):
     periods = 5 if quick else 20
     reference = bar_run("TL0", 40, periods=periods, pair="csph/tlsph hourglass 0", tag="_long")
     every = [bar_run(label, 40, periods=periods, pair=pair, tag="_long") for label, pair in
-             (("UL1", "csph/ulsph update 1"), ("UL1 d0", "csph/ulsph update 1 distortion 0"),
+             (("UL1", "csph/ulsph update 1"),
+              ("DUL1 d0", "csph/ulsph update 1 gradient direct distortion 0"),
               ("PUL1", "csph/ulsph update 1 gradient incremental hourglass 0"),
-              ("PSUL1", f"csph/ulsph update 1 gradient incremental eta {ETA_1D}"),
-              CONVECTED[0])]
+              ("PSUL1", f"csph/ulsph update 1 gradient incremental eta {ETA_1D}"))]
 
     def update_every_step(run):
         error, energy = bar_measure(run)
@@ -77,8 +77,10 @@ def every_step_cases(runner, quick):
     duration = 2.0 if quick else 11.6
     every_ref = cylinder_run(runner, "TL0", 0.081, 0.188, duration, pair="csph/tlsph hourglass 0",
                              tag="_update1")
-    every = [cylinder_run(runner, "UL1 d0", 0.081, 0.188, duration,
-                          pair="csph/ulsph update 1 distortion 0", tag="_update1"),
+    every = [cylinder_run(runner, "UL1", 0.081, 0.188, duration, pair="csph/ulsph update 1",
+                          tag="_update1"),
+             cylinder_run(runner, "DUL1 d0", 0.081, 0.188, duration,
+                          pair="csph/ulsph update 1 gradient direct distortion 0", tag="_update1"),
              cylinder_run(runner, "PSUL1", 0.081, 0.188, 2.0,
                           pair=f"csph/ulsph update 1 gradient incremental eta {ETA_3D}",
                           tag="_update1")]
@@ -88,8 +90,8 @@ def every_step_cases(runner, quick):
         return standard_checks(run, energy, mode) + [("tip error vs TL0", error, 0.1,
                                                       error <= 0.1)]
     return [every_ref] + every, \
-        [(f"cylinder 0.188 m/s, update every step, {duration if r is every[0] else 2.0} s", r,
-          every_step) for r in every]
+        [(f"cylinder 0.188 m/s, update every step, "
+          f"{2.0 if r.label.startswith('PSUL') else duration} s", r, every_step) for r in every]
 
 
 def perturbed_cases(runner, quick):
@@ -155,7 +157,7 @@ def cylinder_against_tl(runner):
     hourglass energy: the convected form's tip within 0.05 of the amplitude"""
     reference = cylinder_run(runner, "TL", 0.081, 1.88, 4.5, pair="csph/tlsph", tag="_large")
     runs = [cylinder_run(runner, label, 0.081, 1.88, 4.5, pair=pair, tag="_large")
-            for label, pair in CONVECTED if label == "CUL3"]
+            for label, pair in EVERY_STENCIL if label == "UL3"]
 
     def against_tl(run):
         error, energy, mode = cylinder_measure(run, reference)
@@ -175,8 +177,8 @@ def plate_cases(quick):
     styles = [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
               ("UL1", "csph/ulsph update 1"), ("UL3", "csph/ulsph update 3"),
               ("UL20", "csph/ulsph update 20"),
-              ("UL20 d0.05", "csph/ulsph update 20 distortion 0.05"),
-              ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")] + CONVECTED
+              ("DUL20 d0.05", "csph/ulsph update 20 gradient direct distortion 0.05"),
+              ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}")]
     runs = []
     for label, pair in styles:
         # the paper's eta form fails within one period, at a 4 times shorter step
@@ -199,7 +201,7 @@ def plate_cases(quick):
         tl_period = measures(reference)[0]
         change = abs(period / tl_period - 1.0)
         energy = metrics.drift(run.column("v_etotal"))
-        if run.label.startswith("CUL"):    # every stencil rebuilt: against TL, tighter
+        if run.label.startswith("UL"):    # every stencil rebuilt: against TL, tighter
             change = abs(period / measures(runs[1])[0] - 1.0)
             return standard_checks(run, energy, energy_bound=0.005) + [
                 ("period vs TL", change, 0.01, change <= 0.01),
@@ -218,8 +220,7 @@ def column_cases(runner, quick):
         data = f"column_h{h:.4f}.data"
         runner.shell(["/usr/bin/python3", example("column", "make_column.py"), "--spacing",
                       repr(h), data])
-        for label, pair in [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph"),
-                            ("UL3", "csph/ulsph update 3")] + CONVECTED:
+        for label, pair in [("TL0", "csph/tlsph hourglass 0"), ("TL", "csph/tlsph")] + EVERY_STENCIL:
             run = Run(f"column_{label}_h{h:.4f}",
                       ["-in", example("cylinder", "in.cylinder"), "-var", "shared",
                        example("cylinder", "bending.shared"), "-var", "data", data,
@@ -245,8 +246,8 @@ def twisted(run):
 def spin_cases():
     """a freely spinning square, one turn"""
     runs = []
-    for label, pair in (("TL", "csph/tlsph"), ("UL3 d0", "csph/ulsph update 3 distortion 0"),
-                        CONVECTED[1],
+    for label, pair in (("TL", "csph/tlsph"), ("UL3", "csph/ulsph update 3"),
+                        ("DUL3 d0", "csph/ulsph update 3 gradient direct distortion 0"),
                         ("PSUL3", f"csph/ulsph update 3 gradient incremental eta {ETA_3D}"),
                         ("PSUL3 local", f"csph/ulsph update 3 gradient incremental eta "
                                         f"{ETA_3D} hframe local")):
@@ -265,7 +266,7 @@ def rebuilds(run):
     if not counts:
         return ""
     text = f"; {counts['updates']} updates, {counts['rebuilt']} rows rebuilt"
-    if "convected" in " ".join(run.args):
+    if "gradient" not in " ".join(run.args):    # the default, convected form
         text += (f" ({counts['renewed']} with renewed weights, partners: {counts['joined']} "
                  f"joined, {counts['left']} left)")
     return text
@@ -290,8 +291,9 @@ def hard_cases(runner, quick, info):
              "mode indicator = largest over time of the particle mean of compute csph/atom "
              "hourglass (the part of the partner offsets that the mean F of each pair does "
              "not explain). TL0: total Lagrangian without hourglass control; TL, UL: the "
-             "defaults; PUL, PSUL: the paper's incremental forms; d0: every stencil rebuilt at "
-             "every update.", "",
+             "defaults (UL: the convected form, every stencil rebuilt at every update); DUL: "
+             "the direct form (d0: every stencil rebuilt at every update); PUL, PSUL: the "
+             "paper's incremental forms.", "",
              "| case | formulation | verdict | checks |", "|---|---|---|---|"]
     csv = ["case,formulation,pass,checks,note"]
     for case, run, checks in cases:

@@ -120,8 +120,8 @@ def performance_targets(by, big, small, parallel):
     # (target, formulation, goal, bound) of the costs per particle-step relative to TL's
     ratios = [("PSUL3 / TL", "PSUL3", "<= 2", 2.0), ("PSUL20 / TL", "PSUL20", "<= 1.3", 1.3),
               ("UL3 / TL", "UL3", "<= 2", 2.0), ("UL20 / TL", "UL20", "<= 1.3", 1.3),
-              ("UL3 d0 / TL (every row rebuilt)", "UL3 d0", "<= 2", 2.0),
-              ("UL20 d0 / TL (every row rebuilt)", "UL20 d0", "<= 1.3", 1.3),
+              ("DUL3 d0 / TL (direct form, every row rebuilt)", "DUL3 d0", "<= 2", 2.0),
+              ("DUL20 d0 / TL (direct form, every row rebuilt)", "DUL20 d0", "<= 1.3", 1.3),
               ("PUL3 / TL", "PUL3", "<= 2", 2.0), ("PUL20 / TL", "PUL20", "<= 1.3", 1.3)]
     return [
         ("TL µs per particle-step", tl, "<= 0.2", tl <= 0.2),

@@ -2,7 +2,7 @@
 cores): the copper bar of examples/taylor_bar on the cells layout. TL runs with the default
 hourglass energy (limited to 3 % of the yield stress in the plastic material) at four spacings
 and with the quadratic penalty of the elastic bodies (hourglass/yield none) at three. Beside
-them: the direct UL with updates every step, and MACHDYN's smd/tlsph and smd/ulsph on the same
+them: the default UL (the convected form, every stencil rebuilt every 20 steps), and MACHDYN's smd/tlsph and smd/ulsph on the same
 particles. It reports final length, foot radius, their errors against the DYNA3D reference,
 energy balance and cost. It is not in the default suite: the finest spacing takes half an
 hour."""
@@ -72,8 +72,8 @@ def taylor(runner, quick, info):
                                 ("TL quadratic penalty", "csph/tlsph hourglass/yield none"))]
     if not quick:    # the finest, for the default only: half an hour on one core
         runs.append(taylor_run(runner, "TL", FINEST, "csph/tlsph"))
-    runs += [taylor_run(runner, "UL1", spacings[0], "csph/ulsph update 1"),
-             taylor_run(runner, "MACHDYN tlsph hg10", spacings[0])]
+    runs += [taylor_run(runner, "UL20", h, "csph/ulsph update 20") for h in spacings]
+    runs.append(taylor_run(runner, "MACHDYN tlsph hg10", spacings[0]))
     runs += [taylor_run(runner, f"MACHDYN ulsph Q1={q1}", spacings[0], machdyn=("ulsph", q1))
              for q1 in ("0.0", "1.0")]
     if not quick:

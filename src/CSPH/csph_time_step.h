@@ -23,8 +23,8 @@ namespace CSPH {
 
 // the smallest critical Courant factor C* measured, at the corners of the 2-D plate with
 // support twice the spacing (1.10; the periodic lattices 1.63 to 2.00, the 1-D bar 1.42):
-// the rule is stable up to it, and the recommended 0.3 (2-D, 3-D) and 0.5 (1-D) keep a margin
-// of 3.7 and 2.2
+// the rule is stable up to it, and the recommended 0.3 (2-D, 3-D) and 0.5 (1-D) keep margins
+// of 3.7 and 2.8 (the bar) (doc/src/fix_csph_dt.rst)
 inline constexpr double STABLE_COURANT = 1.10;
 
 // max over the Brillouin zone of the hourglass energy's symbol, n S(k) / tr M, on the lattices

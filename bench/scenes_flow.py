@@ -1,0 +1,82 @@
+"""The flow-round scene of the benchmark suite (opt-in: --scenes flow, about 1.5 hours on two
+cores): a rigid disc pulled 3.25 D through the plane-strain J2 block of examples/flow_round.
+The default csph/ulsph (the convected form, every stencil rebuilt every 20 steps) at D/dx = 10,
+14 and 20 (the finest on two ranks), csph/tlsph at 10 (it fails), and MACHDYN's smd/tlsph with
+its reference update and smd/ulsph on the same particles. It reports the drag N over the last
+D against Randolph & Houlsby's 6 + pi, the energy balance, the travel each run reached and its
+cost."""
+import importlib.util
+import os
+
+from report import cost, write_table
+from runner import Run, here, example, failure_note
+
+RESOLUTIONS = [10, 14, 20]
+COLUMNS = ["scene", "formulation", "resolution", "particles", "steps", "ranks", "wall_s",
+           "us_per_particle_step", "travel", "N", "N_spread", "N_error", "energy_balance",
+           "rebuilt", "note"]
+
+
+def analysis():
+    """examples/flow_round/analyse_flow.py: the measures the example's README quotes"""
+    path = example("flow_round", "analyse_flow.py")
+    spec = importlib.util.spec_from_file_location("analyse_flow", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def block(runner, n, style):
+    name = f"flow_{n}_{style}.data"
+    if not os.path.exists(runner.path(name)):
+        runner.shell(["/usr/bin/python3", example("flow_round", "make_block.py"), "--resolution",
+                      str(n), "--style", style, name])
+    return name
+
+
+def flow_run(runner, label, n, pair=None, machdyn=None, ranks=1):
+    """a CSPH run with pair style `pair`, or MACHDYN's smd/<style> (machdyn)"""
+    name = f"flow_{label.replace(' ', '_').replace('/', '_')}_{n}"
+    if machdyn is None:
+        args = ["-in", example("flow_round", "in.flow_round"), "-var", "pair", pair,
+                "-var", "data", block(runner, n, "csph")]
+    else:
+        args = ["-in", here("in.machdyn_flow_round"), "-var", "style", machdyn,
+                "-var", "data", block(runner, n, "smd")]
+    run = Run(name, args + ["-var", "nd", str(n), "-var", "shared",
+                            example("flow_round", "flow_round.shared"), "-var", "out", name,
+                            "-var", "dump_every", "0.02" if n == RESOLUTIONS[-1] else "0"],
+              ranks=ranks)
+    run.label, run.resolution = label, n
+    return run
+
+
+def flow(runner, quick, info):
+    sizes = RESOLUTIONS[:1] if quick else RESOLUTIONS
+    runs = [flow_run(runner, "UL", n, "csph/ulsph update 20", ranks=2 if n >= 20 else 1)
+            for n in sizes]
+    runs += [flow_run(runner, "TL", sizes[0], "csph/tlsph"),
+             flow_run(runner, "MACHDYN tlsph", sizes[0], machdyn="tlsph"),
+             flow_run(runner, "MACHDYN ulsph", sizes[0], machdyn="ulsph")]
+    runner.execute(runs)
+    measures = analysis()
+    rows = []
+    for run in runs:
+        s = measures.summary(runner.path(run.name))
+        updates = run.log.get("updates") or {}
+        rows.append(dict(cost(run, float("nan")), scene="flow", formulation=run.label,
+                         resolution=f"D/dx = {run.resolution}", particles=run.log.get("atoms"),
+                         travel=s["travel"], N=s["N"], N_spread=s["spread"], N_error=s["error"],
+                         energy_balance=s["balance"], rebuilt=updates.get("rebuilt", ""),
+                         note=failure_note(run)))
+    write_table(runner.out, "flow", rows, COLUMNS)
+    labelled = [(f"{run.label} D/dx = {run.resolution}", runner.path(run.name)) for run in runs]
+    measures.plot_history(labelled, os.path.join(runner.out, "flow"))
+    return ["## Flow round a rigid disc (plane-strain J2, smooth; --scenes flow)", "",
+            "examples/flow_round: G/k = 100, nu = 0.49, 10 D x 10 D block confined to 8 k, disc "
+            "pulled 3.25 D at rho V^2 / k = 0.01. N = F / (k D) over the last D of travel "
+            "against 6 + pi = 9.14 (Randolph & Houlsby 1984); energy balance = (change of "
+            "kinetic + potential + plastic work - work of the disc) / work of the disc since the "
+            "disc started; rebuilt = rows rebuilt by the updates. Cost per particle-step on the "
+            "ranks given.", "",
+            open(os.path.join(runner.out, "flow.md")).read().strip()]
