@@ -167,11 +167,11 @@ class Runner:
 
     @staticmethod
     def finished(log):
-        """whether a log is that of a run that ended (LAMMPS's last line)"""
+        """whether a log is that of a run that ended: LAMMPS's last line, or its error"""
         if not os.path.exists(log):
             return False
         with open(log, errors="replace") as f:
-            return any(line.startswith("Total wall time") for line in f)
+            return any(line.startswith(("Total wall time", "ERROR")) for line in f)
 
     def execute(self, runs, jobs=None):
         """runs them jobs at a time (default --jobs), each name once per invocation: a run

@@ -1,10 +1,10 @@
 """The flow-round scene of the benchmark suite (opt-in: --scenes flow, about 1.5 hours on two
 cores): a rigid disc pulled 3.25 D through the plane-strain J2 block of examples/flow_round.
 The default csph/ulsph (the convected form, every stencil rebuilt every 20 steps) at D/dx = 10,
-14 and 20 (the finest on two ranks), csph/tlsph at 10 (it fails), and MACHDYN's smd/tlsph with
-its reference update and smd/ulsph on the same particles. It reports the drag N over the last
-D against Randolph & Houlsby's 6 + pi, the energy balance, the travel each run reached and its
-cost."""
+14 and 20, csph/tlsph at 10 (it fails), and MACHDYN's smd/tlsph with its reference update and
+smd/ulsph (artificial viscosity Q1 = 0 and 1) on the same particles. It reports the drag N
+over the last D against Randolph & Houlsby's 6 + pi, the energy balance, the travel each run
+reached and its cost."""
 import importlib.util
 import os
 
@@ -34,30 +34,32 @@ def block(runner, n, style):
     return name
 
 
-def flow_run(runner, label, n, pair=None, machdyn=None, ranks=1):
-    """a CSPH run with pair style `pair`, or MACHDYN's smd/<style> (machdyn)"""
-    name = f"flow_{label.replace(' ', '_').replace('/', '_')}_{n}"
+def flow_run(runner, label, n, pair=None, machdyn=None, dump_every="0"):
+    """a CSPH run with pair style `pair`, or MACHDYN's smd/<style> with artificial viscosity Q1,
+    machdyn = (style, Q1); a dump every dump_every seconds of simulated time"""
+    name = f"flow_{label.replace(' ', '_').replace('/', '_').replace('=', '')}_{n}"
     if machdyn is None:
         args = ["-in", example("flow_round", "in.flow_round"), "-var", "pair", pair,
                 "-var", "data", block(runner, n, "csph")]
     else:
-        args = ["-in", here("in.machdyn_flow_round"), "-var", "style", machdyn,
-                "-var", "data", block(runner, n, "smd")]
+        args = ["-in", here("in.machdyn_flow_round"), "-var", "style", machdyn[0], "-var", "q1",
+                machdyn[1], "-var", "data", block(runner, n, "smd")]
     run = Run(name, args + ["-var", "nd", str(n), "-var", "shared",
                             example("flow_round", "flow_round.shared"), "-var", "out", name,
-                            "-var", "dump_every", "0.02" if n == RESOLUTIONS[-1] else "0"],
-              ranks=ranks)
+                            "-var", "dump_every", dump_every])
     run.label, run.resolution = label, n
     return run
 
 
 def flow(runner, quick, info):
     sizes = RESOLUTIONS[:1] if quick else RESOLUTIONS
-    runs = [flow_run(runner, "UL", n, "csph/ulsph update 20", ranks=2 if n >= 20 else 1)
-            for n in sizes]
-    runs += [flow_run(runner, "TL", sizes[0], "csph/tlsph"),
-             flow_run(runner, "MACHDYN tlsph", sizes[0], machdyn="tlsph"),
-             flow_run(runner, "MACHDYN ulsph", sizes[0], machdyn="ulsph")]
+    # the finest first: it takes as long as all the others together, on the other worker
+    runs = [flow_run(runner, "UL", n, "csph/ulsph update 20",
+                     dump_every="0.02" if n == sizes[-1] else "0") for n in reversed(sizes)]
+    runs += [flow_run(runner, "TL", sizes[0], "csph/tlsph", dump_every="0.005"),
+             flow_run(runner, "MACHDYN tlsph", sizes[0], machdyn=("tlsph", "0.0"))]
+    runs += [flow_run(runner, f"MACHDYN ulsph Q1={q1}", sizes[0], machdyn=("ulsph", q1))
+             for q1 in ("0.0", "1.0")]
     runner.execute(runs)
     measures = analysis()
     rows = []
@@ -72,11 +74,17 @@ def flow(runner, quick, info):
     write_table(runner.out, "flow", rows, COLUMNS)
     labelled = [(f"{run.label} D/dx = {run.resolution}", runner.path(run.name)) for run in runs]
     measures.plot_history(labelled, os.path.join(runner.out, "flow"))
+    measures.plot_snapshots(runner.path(runs[0].name),
+                            out=os.path.join(runner.out, "flow_snapshots.png"))
+    measures.plot_snapshots(runner.path(runs[len(sizes)].name),
+                            out=os.path.join(runner.out, "flow_tl_snapshots.png"))
     return ["## Flow round a rigid disc (plane-strain J2, smooth; --scenes flow)", "",
             "examples/flow_round: G/k = 100, nu = 0.49, 10 D x 10 D block confined to 8 k, disc "
             "pulled 3.25 D at rho V^2 / k = 0.01. N = F / (k D) over the last D of travel "
             "against 6 + pi = 9.14 (Randolph & Houlsby 1984); energy balance = (change of "
             "kinetic + potential + plastic work - work of the disc) / work of the disc since the "
-            "disc started; rebuilt = rows rebuilt by the updates. Cost per particle-step on the "
-            "ranks given.", "",
+            "disc started; rebuilt = rows rebuilt by the updates. Cost per particle-step with "
+            "two runs at a time on two cores. flow.png: N against travel; flow_snapshots.png: "
+            "the finest UL coloured by plastic strain; flow_tl_snapshots.png: TL up to its "
+            "failure.", "",
             open(os.path.join(runner.out, "flow.md")).read().strip()]

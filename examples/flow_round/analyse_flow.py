@@ -83,7 +83,10 @@ def frames(path):
                 count = int(dump.readline())
                 for _ in range(5):
                     dump.readline()
-                yield step, np.array([dump.readline().split() for _ in range(count)], float)
+                rows = [dump.readline().split() for _ in range(count)]
+                if len(rows[-1]) != len(rows[0]):    # the last frame of a run that stopped
+                    return
+                yield step, np.array(rows, float)
 
 
 def plot_snapshots(name, travels=(0.5, 1.5, 2.5, 3.25), out=None):
@@ -94,6 +97,8 @@ def plot_snapshots(name, travels=(0.5, 1.5, 2.5, 3.25), out=None):
     if not os.path.exists(f"{name}.dump") or not len(data):
         return
     steps, positions = data[:, 0], data[:, 2]
+    if positions[-1] < travels[-1]:    # a run that stopped early: up to where it stopped
+        travels = tuple(f * positions[-1] for f in (0.45, 0.8, 0.99))
     chosen, shown = [], list(travels)
     for step, atoms in frames(f"{name}.dump"):
         travel = float(np.interp(step, steps, positions))

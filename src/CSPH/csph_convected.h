@@ -43,14 +43,7 @@ inline GradientFit weighted_fit(const ActiveDims &active, int n, const Vec3 *res
     gradients[k] = weights[k] * rest[k];
     fit.moment.noalias() += gradients[k] * rest[k].transpose();
   }
-  const double scale = fit.moment.norm() / std::sqrt(double(active.count()));
-  if (!(scale > 0.0)) return fit;
-  const Mat3 padded = fit.moment + scale * active.held_identity();
-  fit.rcond = reciprocal_condition(padded);
-  if (fit.rcond <= 0.0) return fit;
-  const Mat3 correction = padded.inverse();
-  for (int k = 0; k < n; ++k) gradients[k] = correction * gradients[k];
-  return fit;
+  return correct_fit(active, n, gradients, fit);
 }
 
 // f = sum_k d_k G_k^T, the identity in the held directions

@@ -36,6 +36,21 @@ struct GradientFit {
   Mat3 moment = Mat3::Zero();    // M, zero on the held directions
 };
 
+// completes a fit whose moment M and uncorrected weights w_k D_k are summed: G_k = M^-1 w_k D_k.
+// The held block gets the rms singular value of the active one: it then changes neither the
+// inverse on the active directions nor the condition number
+inline GradientFit correct_fit(const ActiveDims &active, int n, Vec3 *gradients, GradientFit fit)
+{
+  const double scale = fit.moment.norm() / std::sqrt(double(active.count()));
+  if (!(scale > 0.0)) return fit;
+  const Mat3 padded = fit.moment + scale * active.held_identity();
+  fit.rcond = reciprocal_condition(padded);
+  if (fit.rcond <= 0.0) return fit;
+  const Mat3 correction = padded.inverse();
+  for (int k = 0; k < n; ++k) gradients[k] = correction * gradients[k];
+  return fit;
+}
+
 inline GradientFit least_squares_gradient(const Kernel &kernel, double support,
                                           const ActiveDims &active, int npartner,
                                           const double *distances, const Vec3 *fit_offsets,
@@ -52,16 +67,7 @@ inline GradientFit least_squares_gradient(const Kernel &kernel, double support,
     gradients[k] = volumes[k] * (radial * fit_offsets[k]);
     fit.moment.noalias() += gradients[k] * fit_offsets[k].transpose();
   }
-  // the held block gets the rms singular value of the active one: it then changes neither
-  // the inverse on the active directions nor the condition number
-  const double scale = fit.moment.norm() / std::sqrt(double(active.count()));
-  if (!(scale > 0.0)) return fit;
-  const Mat3 padded = fit.moment + scale * active.held_identity();
-  fit.rcond = reciprocal_condition(padded);
-  if (fit.rcond <= 0.0) return fit;
-  const Mat3 correction = padded.inverse();
-  for (int k = 0; k < npartner; ++k) gradients[k] = correction * gradients[k];
-  return fit;
+  return correct_fit(active, npartner, gradients, fit);
 }
 
 // The Bonet-Kulasegaram gradient in one configuration: kernel distances |offsets[k]|, offsets

@@ -76,6 +76,14 @@ protected:
             }
     }
 
+    // adds a uniform random displacement in [-amplitude, amplitude] to every coordinate
+    void shake_positions(double amplitude)
+    {
+        for (int i = 0; i < lmp->atom->nlocal; i++)
+            for (int d = 0; d < 3; d++)
+                lmp->atom->x[i][d] += uniform(-amplitude, amplitude);
+    }
+
     void set_positions(const std::function<Vec3(const Vec3 &)> &map)
     {
         auto *atom = lmp->atom;

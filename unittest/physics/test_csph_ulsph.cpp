@@ -82,9 +82,7 @@ TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
             set_positions([&](const Vec3 &X) -> Vec3 {
                 return A * X;
             });
-            for (int i = 0; i < nlocal(); i++)
-                for (int d = 0; d < 3; d++)
-                    lmp->atom->x[i][d] += uniform(-0.03, 0.03);
+            shake_positions(0.03);
             run0();
             if (reference_forces.empty()) {
                 reference_forces = forces();
@@ -230,9 +228,7 @@ TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
         step(); // reference update into x = A X
         ASSERT_EQ(counter("reference_updates"), 1.0) << style;
         ASSERT_EQ(counter("rebuilt_rows"), double(nlocal())) << style;
-        for (int i = 0; i < nlocal(); i++)
-            for (int d = 0; d < 3; d++)
-                lmp->atom->x[i][d] += uniform(-0.004, 0.004);
+        shake_positions(0.004);
         run0();
         const std::vector<Vec3> exact = forces();
         const double h                = 1.0e-6;
@@ -392,9 +388,7 @@ TEST_F(ULSPH, ConvectedEqualsTotalLagrangianWhilePartnersStay)
             set_positions([&](const Vec3 &X) -> Vec3 {
                 return A * X;
             });
-            for (int i = 0; i < nlocal(); i++)
-                for (int d = 0; d < 3; d++)
-                    lmp->atom->x[i][d] += uniform(-0.01, 0.01);
+            shake_positions(0.01);
             step();
         }
         if (reference.empty()) {
@@ -425,9 +419,7 @@ TEST_F(ULSPH, ConvectedRebuildKeepsStrainEnergyAndStress)
         set_positions([&](const Vec3 &X) -> Vec3 {
             return Vec3(X[0] + 0.3 * X[1], X[1], 0.8 * X[2]);
         });
-        for (int i = 0; i < nlocal(); i++)
-            for (int d = 0; d < 3; d++)
-                lmp->atom->x[i][d] += uniform(-0.05, 0.05);
+        shake_positions(0.05);
         step();    // step 1: no update, the state of this step
         double **before = peratom("energy stress");
         std::vector<std::vector<double>> saved(nlocal(), std::vector<double>(7));
