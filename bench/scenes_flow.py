@@ -83,8 +83,8 @@ def flow(runner, quick, info):
             "pulled 3.25 D at rho V^2 / k = 0.01. N = F / (k D) over the last D of travel "
             "against 6 + pi = 9.14 (Randolph & Houlsby 1984); energy balance = (change of "
             "kinetic + potential + plastic work - work of the disc) / work of the disc since the "
-            "disc started; rebuilt = rows rebuilt by the updates. Cost per particle-step with "
-            "two runs at a time on two cores. flow.png: N against travel; flow_snapshots.png: "
+            "disc started; rebuilt = rows rebuilt by the updates. The cost columns come from runs "
+            "that share the cores (doc/benchmarks.md has a dedicated cost measurement). flow.png: N against travel; flow_snapshots.png: "
             "the finest UL coloured by plastic strain; flow_tl_snapshots.png: TL up to its "
             "failure.", "",
             open(os.path.join(runner.out, "flow.md")).read().strip()]
