@@ -126,12 +126,12 @@ class Runner:
     def path(self, name):
         return os.path.join(self.work, name)
 
-    def body(self, name, *options):
-        """the data file `name` of examples/cylinder/make_cylinder.py with these options, made
-        in the work folder unless it is there already"""
+    def body(self, name, *options, generator=("cylinder", "make_cylinder.py")):
+        """the data file `name` of an example's generator (default
+        examples/cylinder/make_cylinder.py) with these options, made in the work folder unless
+        it is there already"""
         if not os.path.exists(self.path(name)):
-            self.shell(["/usr/bin/python3", example("cylinder", "make_cylinder.py"), *options,
-                        name])
+            self.shell(["/usr/bin/python3", example(*generator), *options, name])
         return name
 
     def shell(self, command):

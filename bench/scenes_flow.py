@@ -27,11 +27,8 @@ def analysis():
 
 
 def block(runner, n, style):
-    name = f"flow_{n}_{style}.data"
-    if not os.path.exists(runner.path(name)):
-        runner.shell(["/usr/bin/python3", example("flow_round", "make_block.py"), "--resolution",
-                      str(n), "--style", style, name])
-    return name
+    return runner.body(f"flow_{n}_{style}.data", "--resolution", str(n), "--style", style,
+                       generator=("flow_round", "make_block.py"))
 
 
 def flow_run(runner, label, n, pair=None, machdyn=None, dump_every="0"):
@@ -54,10 +51,11 @@ def flow_run(runner, label, n, pair=None, machdyn=None, dump_every="0"):
 def flow(runner, quick, info):
     sizes = RESOLUTIONS[:1] if quick else RESOLUTIONS
     # the finest first: it takes as long as all the others together, on the other worker
-    runs = [flow_run(runner, "UL", n, "csph/ulsph update 20",
-                     dump_every="0.02" if n == sizes[-1] else "0") for n in reversed(sizes)]
-    runs += [flow_run(runner, "TL", sizes[0], "csph/tlsph", dump_every="0.005"),
-             flow_run(runner, "MACHDYN tlsph", sizes[0], machdyn=("tlsph", "0.0"))]
+    finest = flow_run(runner, "UL", sizes[-1], "csph/ulsph update 20", dump_every="0.02")
+    total = flow_run(runner, "TL", sizes[0], "csph/tlsph", dump_every="0.005")
+    runs = [finest] + [flow_run(runner, "UL", n, "csph/ulsph update 20")
+                       for n in reversed(sizes[:-1])]
+    runs += [total, flow_run(runner, "MACHDYN tlsph", sizes[0], machdyn=("tlsph", "0.0"))]
     runs += [flow_run(runner, f"MACHDYN ulsph Q1={q1}", sizes[0], machdyn=("ulsph", q1))
              for q1 in ("0.0", "1.0")]
     runner.execute(runs)
@@ -74,9 +72,9 @@ def flow(runner, quick, info):
     write_table(runner.out, "flow", rows, COLUMNS)
     labelled = [(f"{run.label} D/dx = {run.resolution}", runner.path(run.name)) for run in runs]
     measures.plot_history(labelled, os.path.join(runner.out, "flow"))
-    measures.plot_snapshots(runner.path(runs[0].name),
+    measures.plot_snapshots(runner.path(finest.name),
                             out=os.path.join(runner.out, "flow_snapshots.png"))
-    measures.plot_snapshots(runner.path(runs[len(sizes)].name),
+    measures.plot_snapshots(runner.path(total.name),
                             out=os.path.join(runner.out, "flow_tl_snapshots.png"))
     return ["## Flow round a rigid disc (plane-strain J2, smooth; --scenes flow)", "",
             "examples/flow_round: G/k = 100, nu = 0.49, 10 D x 10 D block confined to 8 k, disc "
@@ -84,7 +82,7 @@ def flow(runner, quick, info):
             "against 6 + pi = 9.14 (Randolph & Houlsby 1984); energy balance = (change of "
             "kinetic + potential + plastic work - work of the disc) / work of the disc since the "
             "disc started; rebuilt = rows rebuilt by the updates. The cost columns come from runs "
-            "that share the cores (doc/benchmarks.md has a dedicated cost measurement). flow.png: N against travel; flow_snapshots.png: "
-            "the finest UL coloured by plastic strain; flow_tl_snapshots.png: TL up to its "
-            "failure.", "",
+            "that share the cores (doc/benchmarks.md has a dedicated cost measurement). "
+            "flow.png: N against travel; flow_snapshots.png: the finest UL coloured by plastic "
+            "strain; flow_tl_snapshots.png: TL up to its failure.", "",
             open(os.path.join(runner.out, "flow.md")).read().strip()]

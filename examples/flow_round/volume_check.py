@@ -12,7 +12,9 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
-DIAMETER, SHEAR, RIGIDITY, NU, START, WIDTH = 0.02, 1.0e4, 100.0, 0.49, -1.6, 10.0
+from analyse_flow import DIAMETER, K_SHEAR as SHEAR    # this folder: the scene's k and D
+
+RIGIDITY, NU, START, WIDTH = 100.0, 0.49, -1.6, 10.0    # in.flow_round's defaults
 
 
 def held_half_side(confine):
