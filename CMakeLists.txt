@@ -32,6 +32,9 @@ set(BUILD_MPI ON CACHE BOOL "")
 set(BUILD_OMP ON CACHE BOOL "")
 set(PKG_OPENMP ON CACHE BOOL "")
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
+# liblammps.so, so that LAMMPS's Python module (python/lammps, loaded with ctypes) drives the same
+# build as lmp: see "tools/csph python"
+set(BUILD_SHARED_LIBS ON CACHE BOOL "")
 set(DOWNLOAD_EIGEN3 OFF CACHE BOOL "")
 # MACHDYN (smd/tlsph) is the peer code the benchmark suite runs beside CSPH (bench/).
 set(PKG_MACHDYN ON CACHE BOOL "")
@@ -73,6 +76,16 @@ string(REPLACE "  NULL" "  \"CSPH\",\n  NULL" _pkgs "${_pkgs}")
 file(WRITE "${_pkgs_dir}/lmpinstalledpkgs.h.csph" "${_pkgs}")
 execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_pkgs_dir}/lmpinstalledpkgs.h.csph"
                 "${_pkgs_dir}/lmpinstalledpkgs.h")
+
+# The environment in which LAMMPS's Python module (python/lammps of the tree, used in place)
+# loads this build's liblammps.so: sourced by "tools/csph python" and given to the Python test.
+set(CSPH_PYTHON_ENV "PYTHONPATH=${LAMMPS_SOURCE_DIR}/python" "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:lammps>"
+    "LAMMPS_POTENTIALS=${CMAKE_CURRENT_SOURCE_DIR}/potentials")
+file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/csph-env.sh" CONTENT
+     "export PYTHONPATH=\"${LAMMPS_SOURCE_DIR}/python\${PYTHONPATH:+:\$PYTHONPATH}\"
+export LD_LIBRARY_PATH=\"$<TARGET_FILE_DIR:lammps>\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}\"
+export LAMMPS_POTENTIALS=\"\${LAMMPS_POTENTIALS:-${CMAKE_CURRENT_SOURCE_DIR}/potentials}\"
+")
 
 add_subdirectory(tools/dispersion csph-dispersion)
 if(CSPH_ENABLE_TESTING)

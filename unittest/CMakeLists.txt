@@ -74,6 +74,11 @@ endif()
 csph_add_test(CSPH:mpi:flow_round_ranks_restart ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_flow_round.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/flow_round)
+# CSPH driven from LAMMPS's Python module, with the environment that tools/csph python sources
+csph_add_test(CSPH:python:bar_from_python ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_python.py ${CMAKE_SOURCE_DIR}/examples/bar1d)
+set_tests_properties(CSPH:python:bar_from_python PROPERTIES
+                     ENVIRONMENT "${CSPH_TEST_ENV};${CSPH_PYTHON_ENV}")
 csph_add_test(CSPH:mpi:rank_invariance ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_rank_invariance.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rank_invariance)
