@@ -87,6 +87,19 @@ csph_add_test(CSPH:style:include_layers ${CSPH_PYTHON}
 csph_add_test(CSPH:style:code_shape ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_code_shape.py ${CMAKE_SOURCE_DIR})
 
+# CSPH put into a copy of the pinned LAMMPS tree by tools/install_into.py: LAMMPS's checks of a
+# contribution on it, and LAMMPS's own CMake build running the bar (plus make yes-/no-csph).
+# The stock tree and its build stay in one place, so that a rerun hits ccache; a cold build
+# (434 objects, OPENMP's 52 included) took 5 minutes on 2 cores, and it uses every core.
+csph_add_test(CSPH:stock:lammps_checks ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_lammps_checks.py ${LAMMPS_SOURCE_DIR}
+              ${CMAKE_BINARY_DIR}/lammps-checks)
+csph_add_test(CSPH:stock:cmake_build_bar ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_stock_tree.py ${LAMMPS_SOURCE_DIR}
+              ${CMAKE_BINARY_DIR}/stock-tree)
+set_tests_properties(CSPH:stock:lammps_checks PROPERTIES TIMEOUT 300)
+set_tests_properties(CSPH:stock:cmake_build_bar PROPERTIES TIMEOUT 2400 RUN_SERIAL TRUE)
+
 # everything the suite runs, so that one build target prepares it
 add_custom_target(csph-tests)
 add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)

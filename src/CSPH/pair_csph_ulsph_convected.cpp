@@ -153,10 +153,11 @@ CSPHULForm::Rebuilt CSPHULConvected::rebuild()
   current.rule = this;
   Rebuilt counts;
   rebuilding = true;
-  const bigint local = pair.stencil().build(current, pair.command());
+  // send buffers not const: the MPI stubs of LAMMPS's serial builds declare them void *
+  bigint local = pair.stencil().build(current, pair.command());
   rebuilding = false;
   MPI_Allreduce(&local, &counts.kept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  const bigint mine[3] = {renewed, added, dropped};
+  bigint mine[3] = {renewed, added, dropped};
   bigint all[3] = {0, 0, 0};
   MPI_Allreduce(mine, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
   counts.renewed = all[0];

@@ -12,6 +12,8 @@ import tempfile
 import numpy as np
 from lammps import LMP_STYLE_GLOBAL, LMP_TYPE_ARRAY, lammps
 
+from check_bar1d import ENERGY_BOUND, ERROR_BOUND_N40
+
 FOLDER = os.path.abspath(sys.argv[1])
 LENGTH, DENSITY, BULK, PUSH_SPEED = 1.0, 1000.0, 2.5e8, 5.0    # as in.bar1d
 WAVE_SPEED = np.sqrt(BULK / DENSITY)
@@ -55,10 +57,11 @@ with tempfile.TemporaryDirectory() as scratch:
         energy_change = (energy[-1] - energy[0]) / energy[0]
         print(f"N {particles}: {len(t)} rows through extract_fix, rms(u_B - exact)/u_max "
               f"{errors[particles]:.4f}, energy change {energy_change:+.3e}")
-        if not abs(energy_change) < 3.0e-3:
-            failures.append(f"energy change {energy_change} at N={particles} exceeds 3e-3")
-if not errors[40] < 0.09:
-    failures.append(f"rms error at N=40 is {errors[40]}, expected < 0.09 (as check_bar1d.py)")
+        if not abs(energy_change) < ENERGY_BOUND:
+            failures.append(f"energy change {energy_change} at N={particles} exceeds "
+                            f"{ENERGY_BOUND}")
+if not errors[40] < ERROR_BOUND_N40:
+    failures.append(f"rms error at N=40 is {errors[40]}, expected < {ERROR_BOUND_N40}")
 if not errors[80] < 0.6 * errors[40]:
     failures.append("rms error does not fall from N=40 to N=80")
 if failures:
