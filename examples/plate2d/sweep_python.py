@@ -64,7 +64,8 @@ def main():
         lines.append(f"| {dx:g} | {particles} | {measured:.5f} | {measured / theory - 1:+.2%} |")
         print(lines[-1], flush=True)
         ax.plot(t, uy, label=f"dx = {dx:g} m ({particles} particles)")
-    lines.append(f"\n{args.pair}, {args.periods:g} periods; thin-plate theory {theory:.5f} s")
+    lines.append(f"\n{args.pair} over {args.periods:g} period(s); thin-plate theory "
+                 f"{theory:.5f} s")
     open(os.path.join(out, "plate_sweep_python.md"), "w").write("\n".join(lines) + "\n")
     ax.set_xlabel("t (s)")
     ax.set_ylabel("tip u_y (m)")
