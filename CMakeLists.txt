@@ -79,11 +79,13 @@ execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_pkgs_dir}/lmpi
 
 # The environment in which LAMMPS's Python module (python/lammps of the tree, used in place)
 # loads this build's liblammps.so: sourced by "tools/csph python" and given to the Python test.
-set(CSPH_PYTHON_ENV "PYTHONPATH=${LAMMPS_SOURCE_DIR}/python" "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:lammps>"
-    "LAMMPS_POTENTIALS=${CMAKE_CURRENT_SOURCE_DIR}/potentials")
-file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/csph-env.sh" CONTENT
-     "export PYTHONPATH=\"${LAMMPS_SOURCE_DIR}/python\${PYTHONPATH:+:\$PYTHONPATH}\"
-export LD_LIBRARY_PATH=\"$<TARGET_FILE_DIR:lammps>\${LD_LIBRARY_PATH:+:\$LD_LIBRARY_PATH}\"
+set(CSPH_PYTHON_ENV "PYTHONPATH=${LAMMPS_SOURCE_DIR}/python" "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:lammps>")
+set(_csph_env_lines "")
+foreach(_setting ${CSPH_PYTHON_ENV})    # NAME=VALUE -> export NAME="VALUE${NAME:+:$NAME}"
+  string(REGEX REPLACE "^([A-Z_]+)=(.*)$" "export \\1=\"\\2\${\\1:+:\$\\1}\"\n" _line "${_setting}")
+  string(APPEND _csph_env_lines "${_line}")
+endforeach()
+file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/csph-env.sh" CONTENT "${_csph_env_lines}\
 export LAMMPS_POTENTIALS=\"\${LAMMPS_POTENTIALS:-${CMAKE_CURRENT_SOURCE_DIR}/potentials}\"
 ")
 

@@ -228,9 +228,9 @@ def doc_entry(name, page, description=None, omp=False):
 COMMANDS = LineList(r"^   \* :doc:`([^ `]+)")
 STYLES = LineList(r"^\* :doc:`([^ `]+)")
 STYLE_TABLE = (("pair", "csph/tlsph", "pair_csph_tlsph", True,
-                "corrected SPH for elastic solids, total Lagrangian"),
+                "corrected SPH for solids, total Lagrangian"),
                ("pair", "csph/ulsph", "pair_csph_ulsph", True,
-                "corrected SPH for elastic solids, updated Lagrangian"),
+                "corrected SPH for solids, updated Lagrangian"),
                ("fix", "csph/dt", "fix_csph_dt", False,
                 "time step of CSPH solids from their wave speeds"),
                ("fix", "csph/integrate", "fix_csph_integrate", True,
@@ -239,7 +239,7 @@ STYLE_TABLE = (("pair", "csph/tlsph", "pair_csph_tlsph", True,
                 "deformation, stress and energy of CSPH particles"))
 STYLE_LIST_FILE = {"pair": "pair_style.rst", "fix": "fix.rst", "compute": "compute.rst"}
 PACKAGE_ROW = """   * - :ref:`CSPH <PKG-CSPH>`
-     - corrected SPH for elastic solids
+     - corrected SPH for solids
      - :doc:`Howto csph <Howto_csph>`
      - ``PACKAGES/csph``
      - sys
