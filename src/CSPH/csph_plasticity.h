@@ -4,8 +4,10 @@
 ------------------------------------------------------------------------- */
 
 // Finite-strain J2 plasticity with linear isotropic hardening, multiplicative F = Fe Fp, by
-// return mapping in principal logarithmic stretches (Simo 1992; Simo & Hughes, Computational
-// Inelasticity, 1998, box 9.1). Elastic law: Hencky, psi = K/2 (tr e)^2 + G |dev e|^2 in the
+// return mapping in logarithmic strains (Simo 1992; Simo & Hughes, Computational Inelasticity,
+// 1998, box 9.1), written in tensors: the return scales the deviator of ln V_e, which shares
+// the principal axes of the trial state, so no eigen-decomposition is needed
+// (csph_symmetric_functions.h). Elastic law: Hencky, psi = K/2 (tr e)^2 + G |dev e|^2 in the
 // logarithmic elastic strain e = ln V_e. The state of a particle is the inverse plastic right
 // Cauchy-Green tensor Cp^-1 = (Fp^T Fp)^-1, which lives in the reference configuration (so a
 // rigid rotation leaves it alone), and the equivalent plastic strain. The return is exact for
@@ -16,6 +18,7 @@
 #define CSPH_PLASTICITY_H
 
 #include "csph_linalg.h"
+#include "csph_symmetric_functions.h"
 
 #include <cmath>
 
@@ -45,13 +48,17 @@ struct J2Plasticity {
   // the state at deformation F from the state at the end of the last step
   ReturnMap return_map(const Mat3 &F, const PlasticState &last) const
   {
+    return return_map(F, F.inverse(), last);
+  }
+
+  // the same with F^-1 given: a force pass needs it for the first Piola-Kirchhoff stress too
+  ReturnMap return_map(const Mat3 &F, const Mat3 &F_inverse, const PlasticState &last) const
+  {
     const Mat3 trial_b = F * last.cp_inverse * F.transpose();
-    const Eigen::SelfAdjointEigenSolver<Mat3> principal(trial_b);
-    const Mat3 &axes = principal.eigenvectors();
-    Vec3 strain;    // principal logarithmic elastic strains, trial
-    for (int a = 0; a < 3; a++) strain[a] = 0.5 * std::log(principal.eigenvalues()[a]);
-    const double volumetric = strain.sum();
-    Vec3 deviatoric = strain - Vec3::Constant(volumetric / 3.0);
+    const Mat3 strain = 0.5 * log_spd(trial_b);    // logarithmic elastic strain, trial
+    const double volumetric = strain.trace();
+    const Mat3 volumetric_part = (volumetric / 3.0) * Mat3::Identity();
+    Mat3 deviatoric = strain - volumetric_part;
 
     ReturnMap out;
     out.state = last;
@@ -67,14 +74,10 @@ struct J2Plasticity {
       out.dissipation = increment * 2.0 * shear * deviatoric.norm();
       out.plastic = true;
     }
-    strain = deviatoric + Vec3::Constant(volumetric / 3.0);
-    const Vec3 tau = Vec3::Constant(bulk * volumetric) + 2.0 * shear * deviatoric;
-    out.kirchhoff = axes * tau.asDiagonal() * axes.transpose();
+    out.kirchhoff = (bulk * volumetric) * Mat3::Identity() + (2.0 * shear) * deviatoric;
     out.elastic_energy = 0.5 * bulk * volumetric * volumetric + shear * deviatoric.squaredNorm();
     if (out.plastic) {
-      const Vec3 stretch_sq = (2.0 * strain).array().exp();
-      const Mat3 elastic_b = axes * stretch_sq.asDiagonal() * axes.transpose();
-      const Mat3 F_inverse = F.inverse();
+      const Mat3 elastic_b = exp_symmetric(2.0 * (deviatoric + volumetric_part));
       out.state.cp_inverse = F_inverse * elastic_b * F_inverse.transpose();
       // keep it symmetric to round-off
       out.state.cp_inverse = 0.5 * (out.state.cp_inverse + out.state.cp_inverse.transpose()).eval();

@@ -50,10 +50,12 @@ namespace LAMMPS_NS {
 inline CSPH::Mat3 plastic_stress(const CSPH::Material &law, const CSPH::Mat3 &F, double volume,
                                  double *state, double &energy)
 {
-  const CSPH::ReturnMap map = law.plasticity().return_map(F, CSPH::unpack_plastic(state));
+  const CSPH::Mat3 F_inverse = F.inverse();
+  const CSPH::ReturnMap map =
+      law.plasticity().return_map(F, F_inverse, CSPH::unpack_plastic(state));
   CSPH::pack_plastic(map.state, volume * map.dissipation, state);
   energy = volume * map.elastic_energy;
-  return volume * CSPH::J2Plasticity::first_piola(map, F);
+  return volume * map.kirchhoff * F_inverse.transpose();
 }
 
 // V0 P(F) of a particle, its plastic state (if any) paired with F

@@ -26,7 +26,8 @@ endif()
 
 set(_csph_numerics_include "${CMAKE_SOURCE_DIR}/src/CSPH")
 
-foreach(_name kernel correction hessian material hourglass plasticity convected)
+foreach(_name kernel correction hessian material hourglass plasticity convected
+              symmetric_functions)
   set(_target test_csph_${_name})
   add_executable(${_target} ${_target}.cpp)
   target_compile_features(${_target} PRIVATE cxx_std_17)
