@@ -36,27 +36,49 @@ namespace detail {
     return axes * values.asDiagonal() * axes.transpose();
   }
 
-  // sum of coefficient(n) X^n for n <= terms, as a I + b X + c X^2: by Cayley-Hamilton,
+  // sum of coefficient[n] X^n for n <= terms, as a I + b X + c X^2: by Cayley-Hamilton,
   // X^3 = I1 X^2 - I2 X + I3 I, so each further power costs a few scalar operations instead of
   // a matrix product
-  template <typename Coefficient>
-  Mat3 power_series(const Mat3 &X, const Mat3 &X_sq, int terms, Coefficient coefficient)
+  inline Mat3 power_series(const Mat3 &X, const Mat3 &X_sq, int terms, const double *coefficient)
   {
     const double i1 = X.trace(), i2 = 0.5 * (i1 * i1 - X_sq.trace()), i3 = X.determinant();
     double alpha = 1.0, beta = 0.0, gamma = 0.0;    // X^n = alpha I + beta X + gamma X^2
-    double a = coefficient(0), b = 0.0, c = 0.0;
+    double a = coefficient[0], b = 0.0, c = 0.0;
     for (int n = 1; n <= terms; n++) {
       const double next_alpha = gamma * i3, next_beta = alpha - gamma * i2;
       gamma = beta + gamma * i1;
       alpha = next_alpha;
       beta = next_beta;
-      const double weight = coefficient(n);
-      a += weight * alpha;
-      b += weight * beta;
-      c += weight * gamma;
+      a += coefficient[n] * alpha;
+      b += coefficient[n] * beta;
+      c += coefficient[n] * gamma;
     }
-    return a * Mat3::Identity() + b * X + c * X_sq;
+    Mat3 sum = b * X + c * X_sq;
+    sum.diagonal().array() += a;
+    return sum;
   }
+
+  // the longest series the limits below need (ln at |X| = 0.3: 31 terms; exp at 1: 19)
+  constexpr int MAX_TERMS = 40;
+  struct SeriesCoefficients {
+    double value[MAX_TERMS + 1];
+  };
+  // ln(1 + x) = sum (-1)^(n+1) x^n / n
+  constexpr SeriesCoefficients log_coefficients()
+  {
+    SeriesCoefficients out{};
+    for (int n = 1; n <= MAX_TERMS; n++) out.value[n] = (n % 2 ? 1.0 : -1.0) / n;
+    return out;
+  }
+  // exp(x) = sum x^n / n!
+  constexpr SeriesCoefficients exp_coefficients()
+  {
+    SeriesCoefficients out{};
+    out.value[0] = 1.0;
+    for (int n = 1; n <= MAX_TERMS; n++) out.value[n] = out.value[n - 1] / n;
+    return out;
+  }
+  constexpr SeriesCoefficients LOG_SERIES = log_coefficients(), EXP_SERIES = exp_coefficients();
 
 }    // namespace detail
 
@@ -76,9 +98,9 @@ inline Mat3 log_spd(const Mat3 &b)
       for (double tail = size * size; tail > detail::UNIT_ROUNDOFF * size * (1.0 - size);
            tail *= size)
         terms++;
-      return detail::power_series(X, X_sq, terms,
-                                  [](int n) { return n == 0 ? 0.0 : (n % 2 ? 1.0 : -1.0) / n; }) +
-          std::log(scale) * Mat3::Identity();
+      Mat3 log_b = detail::power_series(X, X_sq, terms, detail::LOG_SERIES.value);
+      log_b.diagonal().array() += std::log(scale);
+      return log_b;
     }
   }
   return detail::spectral(b, [](double value) { return std::log(value); });
@@ -98,11 +120,7 @@ inline Mat3 exp_symmetric(const Mat3 &z)
   int terms = 1;
   for (double term = size; term > 0.5 * detail::UNIT_ROUNDOFF; term *= size / (terms + 1))
     terms++;
-  double factorial = 1.0;
-  return std::exp(mean) * detail::power_series(deviator, deviator_sq, terms, [&](int n) {
-           if (n > 0) factorial *= n;
-           return 1.0 / factorial;
-         });
+  return std::exp(mean) * detail::power_series(deviator, deviator_sq, terms, detail::EXP_SERIES.value);
 }
 
 }    // namespace CSPH

@@ -68,8 +68,49 @@ template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
 };
 
 /* ----------------------------------------------------------------------
-   owned atoms split over the threads; fix omp sums the force arrays, and
-   reduce_thr the energy and the virial (f dot r included)
+   contiguous shares of the owned atoms of about equal cost, from a model of
+   an atom's cost in the pass: its partners, plus the work of the particle
+   itself, plus the return map of a plastic law (more for an atom that has
+   yielded, where the flow goes on). Atoms are sorted in space and a plastic
+   zone is local (an impact face, the material ahead of a tool), so equal
+   counts of atoms leave one thread waiting. A share depends only on the
+   state, so a run repeats itself exactly on the same number of threads.
+------------------------------------------------------------------------- */
+
+// the cost model, in units of one partner's gather and scatter (measured on the Taylor bar)
+constexpr double PARTICLE_COST = 6.0, RETURN_MAP_COST = 12.0, FLOW_COST = 16.0;
+
+template <class Base> void PairCSPHOMP<Base>::balance_threads(int nlocal, int nthreads)
+{
+  std::vector<double> &cost = thread_cost;
+  cost.resize(nlocal + 1);
+  cost[0] = 0.0;
+  const int *type = this->atom->type;
+  const int plastic_at = this->partners->layout().plastic_values();
+  for (int j = 0; j < nlocal; j++) {
+    const CSPHStencil::Row row = this->partners->row(j);
+    double own = 0.0;
+    if (row.n > 0) {
+      own = row.n + PARTICLE_COST;
+      if (this->materials[type[j]].plastic())
+        own += RETURN_MAP_COST +
+            (CSPH::plastic_strain(this->partners->values(j) + plastic_at) > 0.0 ? FLOW_COST : 0.0);
+    }
+    cost[j + 1] = cost[j] + own;
+  }
+  thread_first.assign(nthreads + 1, nlocal);
+  thread_first[0] = 0;
+  int j = 0;
+  for (int tid = 1; tid < nthreads; tid++) {
+    const double target = cost[nlocal] * tid / nthreads;
+    while (j < nlocal && cost[j + 1] <= target) j++;
+    thread_first[tid] = j;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   owned atoms split over the threads (balance_threads); fix omp sums the
+   force arrays, and reduce_thr the energy and the virial (f dot r included)
 ------------------------------------------------------------------------- */
 
 template <class Base>
@@ -83,14 +124,19 @@ void PairCSPHOMP<Base>::threaded_pass(const Form &form, int eflag, int vflag)
   thread_offsets.resize(nthreads);
   inverted_atom.assign(nthreads, -1);
   inverted_J.assign(nthreads, 0.0);
+  balance_threads(nlocal, nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(form, eflag, vflag, nlocal, nall, nthreads, \
                                                  hourglass)
 #endif
   {
-    int from, to, tid;
-    loop_setup_thr(from, to, tid, nlocal, nthreads);
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    const int from = thread_first[tid], to = thread_first[tid + 1];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, this->eatom, this->vatom, nullptr, thr);

@@ -57,6 +57,10 @@ template <class Base> class PairCSPHOMP : public Base, public ThrOMP {
  private:
   struct ThreadSink;
   template <class Form> void threaded_pass(const Form &, int eflag, int vflag);
+  void balance_threads(int nlocal, int nthreads);
+  // per thread: the first owned atom of its contiguous share (and nlocal at the end)
+  std::vector<int> thread_first;
+  std::vector<double> thread_cost;    // prefix sums of the cost model, kept between steps
   // per thread: partner offsets kept between steps, the first inverted atom and its J
   std::vector<std::vector<double>> thread_offsets;
   std::vector<int> inverted_atom;
