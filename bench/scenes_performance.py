@@ -8,6 +8,14 @@ import os
 from report import cost, write_table
 from runner import failure_note
 from scenes_common import ETA_3D, PERFORMANCE_FORMS, COLUMNS, cylinder_run
+from scenes_taylor import taylor_run
+
+# the plastic cost and its scaling: the Taylor bar at 0.54 mm (6540 particles) for its first
+# 10 us, the J2 copper against its elastic response (neo-Hookean, the same moduli), with the
+# history every 200 steps (the scene measures the solver, not the diagnostics)
+TAYLOR_SPACING, TAYLOR_TIME, TAYLOR_SAMPLE = 0.00054, 1.0e-5, 200
+# the ranks' boundaries follow the pair time along the bar (in.taylor_bar -var balance)
+TAYLOR_BALANCE = 100
 
 
 def performance(runner, quick, info):
@@ -18,10 +26,12 @@ def performance(runner, quick, info):
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 600
     runs, parallel = performance_runs(runner, big, small, steps)
-    runner.execute(runs, jobs=1)
-    by = fastest(runs)
+    plastic, plastic_parallel = taylor_cost_runs(runner)
+    runner.execute(runs + plastic, jobs=1)
+    by = fastest(runs + plastic)
     write_performance_table(runner, by)
-    targets = performance_targets(by, big, small, parallel)
+    targets = performance_targets(by, big, small, parallel) + \
+        plastic_targets(by, plastic_parallel)
     lines = performance_lines(by, big, small, steps, targets)
     for name, value, goal, ok in targets:
         print(f"TARGET {name}: {value:.3g} (goal {goal}) {'met' if ok else 'NOT met'}",
@@ -60,6 +70,42 @@ def performance_runs(runner, big, small, steps):
         for run in runs[first:]:
             run.args += ["-var", "sample", "100"]
     return runs, parallel
+
+
+def taylor_cost_runs(runner):
+    """three interleaved repeats of the Taylor bar's first 10 us: elastic and J2 on 1 rank,
+    J2 on 2 ranks (balanced) and on 2 OpenMP threads; returns the runs and the back-to-back
+    triples of the speed-ups"""
+    runs, parallel = [], []
+    for repeat in (1, 2, 3):
+        def case(label, material="taylor_copper", extra=()):
+            run = taylor_run(runner, f"{label} perf{repeat}", TAYLOR_SPACING, "csph/tlsph")
+            run.label, run.resolution = label, TAYLOR_SPACING
+            run.args += ["-var", "material", material, "-var", "tend", repr(TAYLOR_TIME),
+                         "-var", "sample", str(TAYLOR_SAMPLE), *extra]
+            return run
+        elastic = case("Taylor elastic", material="taylor_copper_elastic")
+        one = case("Taylor J2")
+        two = case("Taylor J2 np2", extra=("-var", "balance", str(TAYLOR_BALANCE)))
+        two.ranks = 2
+        threads = case("Taylor J2 omp2", extra=("-sf", "omp", "-pk", "omp", "2"))
+        runs += [elastic, one, two, threads]
+        parallel.append((one, two, threads))
+    return runs, parallel
+
+
+def plastic_targets(by, parallel):
+    """(name, measured, goal, met) of the plastic scene's targets: J2 against the elastic
+    response per particle-step, and the speed-ups of 2 ranks and 2 threads"""
+    elastic = per_step(by, "Taylor elastic", TAYLOR_SPACING)
+    j2 = per_step(by, "Taylor J2", TAYLOR_SPACING)
+    speedup = max(loop(one) / loop(two) for one, two, _ in parallel)
+    threaded = max(loop(one) / loop(threads) for one, _, threads in parallel)
+    return [("J2 / elastic TL (Taylor bar)", j2 / elastic, "<= 1.5", j2 / elastic <= 1.5),
+            ("2 ranks / 1 rank speed-up (Taylor bar, J2, balanced)", speedup, ">= 1.8",
+             speedup >= 1.8),
+            ("2 OpenMP threads / 1 thread speed-up (Taylor bar, J2)", threaded, ">= 1.8",
+             threaded >= 1.8)]
 
 
 def loop(run):
@@ -150,16 +196,21 @@ def performance_lines(by, big, small, steps, targets):
              f"particle-step; 2 ranks, or 2 threads of csph/tlsph/omp (wall time), for the "
              f"speed-ups. Memory: peak RSS of the process, and "
              f"per particle the difference of peak RSS between h = {big} and h = {small} "
-             f"over the difference of particles.", "",
+             f"over the difference of particles. The plastic rows: the Taylor bar "
+             f"(examples/taylor_bar, {TAYLOR_SPACING * 1e3:g} mm) for its first "
+             f"{TAYLOR_TIME * 1e6:g} us, J2 copper against its elastic response "
+             f"(taylor_copper_elastic), 1 rank; 2 ranks with -var balance {TAYLOR_BALANCE}, and "
+             f"2 threads.", "",
              "| target | measured | goal | met |", "|---|---:|---|---|"]
     lines += [f"| {name} | {value:.3g} | {goal} | {'yes' if ok else 'NO'} |"
               for name, value, goal, ok in targets]
     lines += ["", "| formulation | µs/particle-step | pair µs/particle-step | peak RSS MB | "
               "bytes/particle (marginal) |", "|---|---:|---:|---:|---:|"]
-    for label in [f[0] for f in PERFORMANCE_FORMS] + ["MACHDYN hg10"]:
-        run = by[(label, big, 1)]
+    for label, h in [(f[0], big) for f in PERFORMANCE_FORMS] + [("MACHDYN hg10", big)] + \
+            [("Taylor elastic", TAYLOR_SPACING), ("Taylor J2", TAYLOR_SPACING)]:
+        run = by[(label, h, 1)]
         c = cost(run, math.nan)
         lines.append(f"| {label} | {c['us_per_particle_step']:.3f} | "
                      f"{c['pair_us_per_particle_step']:.3f} | {run.rss_kb / 1024:.0f} | "
-                     f"{marginal_memory(by, label, big, small):.0f} |")
+                     f"{marginal_memory(by, label, big, small) if h == big else math.nan:.0f} |")
     return lines
