@@ -138,18 +138,32 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
                  command, tag[j], tag[k], (offset - fit).norm());
     inside.push_back({tag[k], k, fit, distance});
   }
-  // ghost images of one atom share its ID: keep the one with the lowest index
-  std::sort(inside.begin(), inside.end(), [](const Candidate &a, const Candidate &b) {
+  keep_sorted_inside();
+}
+
+/* ----------------------------------------------------------------------
+   the candidates inside the support into `found`, in ascending ID order;
+   ghost images of one atom share its ID: the one with the lowest index stays.
+   The keys are sorted, not the candidates: a candidate is three times the
+   size of its key
+------------------------------------------------------------------------- */
+
+void CSPHStencil::keep_sorted_inside()
+{
+  order.resize(inside.size());
+  for (size_t c = 0; c < inside.size(); c++) order[c] = {inside[c].id, inside[c].index, int(c)};
+  std::sort(order.begin(), order.end(), [](const SortKey &a, const SortKey &b) {
     return a.id < b.id || (a.id == b.id && a.index < b.index);
   });
   found.index.clear();
   found.fit.clear();
   found.distance.clear();
-  for (size_t c = 0; c < inside.size(); c++) {
-    if (c > 0 && inside[c].id == inside[c - 1].id) continue;
-    found.index.push_back(inside[c].index);
-    found.fit.push_back(inside[c].fit);
-    found.distance.push_back(inside[c].distance);
+  for (size_t c = 0; c < order.size(); c++) {
+    if (c > 0 && order[c].id == order[c - 1].id) continue;
+    const Candidate &chosen = inside[order[c].at];
+    found.index.push_back(chosen.index);
+    found.fit.push_back(chosen.fit);
+    found.distance.push_back(chosen.distance);
   }
 }
 

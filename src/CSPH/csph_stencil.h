@@ -176,6 +176,12 @@ class CSPHStencil : protected Pointers {
     double distance;
   };
   std::vector<Candidate> inside;
+  struct SortKey {
+    tagint id;
+    int index, at;    // the atom, and its candidate in `inside`
+  };
+  std::vector<SortKey> order;
+  void keep_sorted_inside();
   std::vector<int> candidates;
   std::vector<char> is_member;    // client.member of owned and ghost atoms, during a build
   struct Found {                  // the partners of the atom being built

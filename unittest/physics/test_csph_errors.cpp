@@ -141,7 +141,8 @@ TEST_F(CSPHErrors, MaterialFiles)
     expect_error("pair_coeff * * file no_such_file.csph rubber support 2",
                  "cannot open material file no_such_file.csph");
     expect_error("pair_coeff * * file materials.csph no_such_entry support 2",
-                 "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber taylor_copper)");
+                 "has no entry 'no_such_entry' (entries: bar_setA cylinder_rubber taylor_copper "
+                 "taylor_copper_elastic)");
     const std::string file = ::testing::TempDir() + "csph_bad.csph";
     FILE *fp               = fopen(file.c_str(), "w");
     fputs("# comment\n\ngood linear/volumetric kappa 1e6\nbad neohookean mu 1e5 "
