@@ -66,6 +66,14 @@ inline double largest_log_stretch(const Mat3 &A)
       std::max(std::abs(std::log(squares.minCoeff())), std::abs(std::log(squares.maxCoeff())));
 }
 
+// smallest principal stretch min_i lambda_i of A (the eigenvalues of A^T A are lambda_i^2)
+inline double smallest_stretch(const Mat3 &A)
+{
+  const Eigen::SelfAdjointEigenSolver<Mat3> solver((A.transpose() * A).eval(),
+                                                   Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(solver.eigenvalues().minCoeff(), 0.0));
+}
+
 // whether max_i |ln lambda_i| of A exceeds `limit` (> 0); the eigenvalues lambda_i^2 of C = A^T A
 // lie within |C - I| (Frobenius) of 1, so a small |C - I| decides without solving for them
 inline bool log_stretch_exceeds(const Mat3 &A, double limit)

@@ -306,13 +306,32 @@ double PairCSPH::wave_crossing_time(int groupbit) const
       const double dx = xk[0] - x[j][0], dy = xk[1] - x[j][1], dz = xk[2] - x[j][2];
       spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
     }
+    const double spacing = std::max(std::sqrt(spacing_sq), continuum_spacing(j));
     local_min = std::min(local_min,
-                         CSPH::crossing_time(std::sqrt(spacing_sq), stiffest_modulus(type[j]),
-                                             density, force->ftm2v));
+                         CSPH::crossing_time(spacing, stiffest_modulus(type[j]), density,
+                                             force->ftm2v));
   }
   double global_min = DBL_MAX;
   MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);
   return global_min == DBL_MAX ? 0.0 : global_min;
+}
+
+/* ----------------------------------------------------------------------
+   the spacing of a plastic particle's stencil as its fitted deformation
+   gradient compresses it: the reference spacing V0^(1/d) times the smallest
+   principal stretch of F. The pass's stiffness comes from the reference
+   weights and the tangent of P(F), not from the distance of a pair: in
+   plastic flow, where the hourglass energy is limited, partners come closer
+   than F says without stiffening the pass. 0 for an elastic particle.
+------------------------------------------------------------------------- */
+
+double PairCSPH::continuum_spacing(int j) const
+{
+  if (!materials[atom->type[j]].plastic()) return 0.0;
+  double F[9];
+  deformation_gradient(j, F);
+  const CSPH::Mat3 gradient = CSPH::ConstMapRow(F);
+  return std::pow(atom->vfrac[j], 1.0 / active->count()) * CSPH::smallest_stretch(gradient);
 }
 
 /* ---------------------------------------------------------------------- */

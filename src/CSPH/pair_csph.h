@@ -74,9 +74,10 @@ class PairCSPH : public Pair {
   bool given(const std::string &keyword) const;
   // every setting as a pair_style line would give it, e.g. "kernel cubic active xyz ..."
   virtual std::string settings_text() const;
-  // min over the group's members of (shortest current partner distance / fastest wave speed,
-  // the stabilisation's stiffness included); 0 if the group has none. Needs partner indices,
-  // i.e. a force evaluation since the last reneighboring.
+  // min over the group's members of (shortest current partner distance, or for a plastic
+  // particle its continuum_spacing if larger, over the fastest wave speed, the stabilisation's
+  // stiffness included); 0 if the group has none. Needs partner indices, i.e. a force
+  // evaluation since the last reneighboring.
   double wave_crossing_time(int groupbit) const;
   // deformation gradient of atom i at the last force evaluation, row-major; for ghost atoms
   // after forward_deformation()
@@ -129,6 +130,7 @@ class PairCSPH : public Pair {
   virtual double default_hourglass_yield() const;
   virtual struct CSPHLayout layout() const;
   virtual double stiffest_modulus(int type) const;
+  virtual double continuum_spacing(int j) const;
   // called before the partners are built in the initial configuration x0, and the rule of
   // that build
   virtual void begin_reference() {}

@@ -329,6 +329,43 @@ TEST_F(TLSPH, StableTimeStepFromWaveSpeed)
     EXPECT_NEAR(lmp->update->dt, 0.3 * 0.8 / speed, 1.0e-12 / speed);
 }
 
+// fix csph/dt on a plastic body: the spacing is the larger of the shortest partner distance and
+// the reference spacing V0^(1/3) times the smallest principal stretch of the fitted F, so a pair
+// that comes closer than F says (plastic flow, with the hourglass energy limited) does not
+// shorten the step; an elastic body keeps the shortest distance
+TEST_F(TLSPH, PlasticTimeStepFollowsTheFittedCompression)
+{
+    const double speed = std::sqrt((1.0e6 + 4.0 / 3.0 * 1.0e5) / 1000.0);
+    const auto step = [&](const char *coeff) {
+        command("clear");
+        make_block(5, 5, 5, 0.0);
+        commands({"pair_style csph/tlsph", coeff, "fix dt all csph/dt 0.3", "run 0 post no"});
+        Mat3 A  = Mat3::Identity();
+        A(2, 2) = 0.8;
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        command("run 0 post no");
+        const double affine = lmp->update->dt;
+        // the centre atom halfway to its lower neighbour
+        int centre = -1;
+        for (int i = 0; i < nlocal(); i++)
+            if ((reference(i) - Vec3(2.0, 2.0, 2.0)).norm() < 1.0e-12) centre = i;
+        EXPECT_GE(centre, 0);
+        lmp->atom->x[centre][2] -= 0.4;
+        command("run 0 post no");
+        return std::make_pair(affine, lmp->update->dt);
+    };
+    const auto elastic = step(NEOHOOKEAN);
+    const auto plastic =
+        step("pair_coeff * * j2 mu 1.0e5 kappa 1.0e6 yield 1.0e9 hardening 0.0 support 2.0");
+    EXPECT_NEAR(elastic.first, 0.3 * 0.8 / speed, 1.0e-12 / speed);
+    EXPECT_NEAR(plastic.first, 0.3 * 0.8 / speed, 1.0e-12 / speed);
+    EXPECT_NEAR(elastic.second, 0.3 * 0.4 / speed, 1.0e-12 / speed);
+    EXPECT_GT(plastic.second, 0.3 * 0.6 / speed);
+    EXPECT_LE(plastic.second, 0.3 * 0.8 / speed * (1.0 + 1.0e-12));
+}
+
 // new pair settings or coefficients after the first run rebuild partners and
 // weights
 TEST_F(TLSPH, ChangedSettingsRebuildPartners)
