@@ -66,12 +66,22 @@ inline double largest_log_stretch(const Mat3 &A)
       std::max(std::abs(std::log(squares.minCoeff())), std::abs(std::log(squares.maxCoeff())));
 }
 
-// smallest principal stretch min_i lambda_i of A (the eigenvalues of A^T A are lambda_i^2)
+// smallest principal stretch min_i lambda_i of A (the eigenvalues of C = A^T A are
+// lambda_i^2), from the trigonometric closed form of the eigenvalues of a symmetric 3x3 matrix:
+// a fraction of the cost of an iterative solver; accurate to 1e-13 of tr C, and to about 1e-8
+// where two stretches nearly coincide (the arc cosine near +-1): enough for a time step
 inline double smallest_stretch(const Mat3 &A)
 {
-  const Eigen::SelfAdjointEigenSolver<Mat3> solver((A.transpose() * A).eval(),
-                                                   Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(solver.eigenvalues().minCoeff(), 0.0));
+  const Mat3 C = A.transpose() * A;
+  const double mean = C.trace() / 3.0;
+  const double off = C(0, 1) * C(0, 1) + C(0, 2) * C(0, 2) + C(1, 2) * C(1, 2);
+  const Mat3 shifted = C - mean * Mat3::Identity();
+  const double spread = std::sqrt((shifted.diagonal().squaredNorm() + 2.0 * off) / 6.0);
+  if (!(spread > 1.0e-14 * mean)) return std::sqrt(std::max(mean, 0.0));
+  const double half_det = 0.5 * (shifted / spread).determinant();
+  const double angle = std::acos(std::min(1.0, std::max(-1.0, half_det))) / 3.0;
+  const double smallest = mean + 2.0 * spread * std::cos(angle + 2.0943951023931955);
+  return std::sqrt(std::max(smallest, 0.0));
 }
 
 // whether max_i |ln lambda_i| of A exceeds `limit` (> 0); the eigenvalues lambda_i^2 of C = A^T A

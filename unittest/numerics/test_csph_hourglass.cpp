@@ -309,3 +309,24 @@ TEST(LogStretch, PrincipalStretchesOfRotatedStretches)
   }
   EXPECT_EQ(CSPH::largest_log_stretch(Mat3::Identity()), 0.0);
 }
+
+// the smallest principal stretch of fix csph/dt's plastic spacing: R diag(a, b, c) Q^T, with
+// stretches apart, nearly equal and equal (where the closed form's angle is undetermined)
+TEST(Linalg, SmallestStretch)
+{
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> stretch(0.05, 3.0);
+  for (int sample = 0; sample < 2000; sample++) {
+    const double a = stretch(gen), b = sample % 3 ? stretch(gen) : a * (1.0 + 1.0e-9),
+                 c = sample % 5 ? stretch(gen) : a;
+    const Mat3 R = random_rotation(gen), Q = random_rotation(gen);
+    const Mat3 A = R * Vec3(a, b, c).asDiagonal() * Q.transpose();
+    const double expected = std::min({a, b, c});
+    const double scale = a * a + b * b + c * c;
+    EXPECT_NEAR(CSPH::smallest_stretch(A) * CSPH::smallest_stretch(A), expected * expected,
+                1.0e-7 * scale)
+        << "stretches " << a << ", " << b << ", " << c;
+  }
+  EXPECT_DOUBLE_EQ(CSPH::smallest_stretch(2.0 * Mat3::Identity()), 2.0);
+  EXPECT_DOUBLE_EQ(CSPH::smallest_stretch(Vec3(1.0, 1.0, 0.5).asDiagonal()), 0.5);
+}
