@@ -106,10 +106,8 @@ add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)
 foreach(name tlsph ulsph errors)
   add_dependencies(csph-tests test_csph_${name})
 endforeach()
-if(TARGET test_csph_kernel)
-  add_dependencies(csph-tests test_csph_kernel test_csph_correction test_csph_material
-                   test_csph_hessian test_csph_hourglass test_csph_plasticity
-                   test_csph_convected)
+if(CSPH_NUMERICS_TESTS)
+  add_dependencies(csph-tests ${CSPH_NUMERICS_TESTS})
 endif()
 if(TARGET test_csph_dispersion)
   add_dependencies(csph-tests csph_dispersion csph_modes test_csph_dispersion)

@@ -322,12 +322,14 @@ double PairCSPH::wave_crossing_time(int groupbit) const
    principal stretch of F. The pass's stiffness comes from the reference
    weights and the tangent of P(F), not from the distance of a pair: in
    plastic flow, where the hourglass energy is limited, partners come closer
-   than F says without stiffening the pass. 0 for an elastic particle.
+   than F says without stiffening the pass. 0 for an elastic particle, and
+   for a body with held directions in a box of more (its volumes then have
+   the box's dimension, not the body's).
 ------------------------------------------------------------------------- */
 
 double PairCSPH::continuum_spacing(int j) const
 {
-  if (!materials[atom->type[j]].plastic()) return 0.0;
+  if (!materials[atom->type[j]].plastic() || active->count() != domain->dimension) return 0.0;
   double F[9];
   deformation_gradient(j, F);
   const CSPH::Mat3 gradient = CSPH::ConstMapRow(F);

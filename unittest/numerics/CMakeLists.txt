@@ -26,9 +26,11 @@ endif()
 
 set(_csph_numerics_include "${CMAKE_SOURCE_DIR}/src/CSPH")
 
+set(_csph_numerics_tests)
 foreach(_name kernel correction hessian material hourglass plasticity convected
               symmetric_functions)
   set(_target test_csph_${_name})
+  list(APPEND _csph_numerics_tests ${_target})
   add_executable(${_target} ${_target}.cpp)
   target_compile_features(${_target} PRIVATE cxx_std_17)
   target_include_directories(${_target} PRIVATE "${_csph_numerics_include}")
@@ -36,6 +38,8 @@ foreach(_name kernel correction hessian material hourglass plasticity convected
   add_test(NAME CSPH:numerics:${_name} COMMAND ${_target})
   set_tests_properties(CSPH:numerics:${_name} PROPERTIES LABELS csph)
 endforeach()
+# for the target csph-tests of unittest/CMakeLists.txt, which builds all that the suite runs
+set(CSPH_NUMERICS_TESTS ${_csph_numerics_tests} PARENT_SCOPE)
 
 # the dispersion analysis of tools/dispersion, where FFTW was found
 if(TARGET csph_dispersion_numerics)
