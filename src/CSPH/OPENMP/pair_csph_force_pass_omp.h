@@ -31,6 +31,7 @@
 
 #include "omp_compat.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -75,6 +76,7 @@ template <class Base> struct PairCSPHOMP<Base>::ThreadSink {
    zone is local (an impact face, the material ahead of a tool), so equal
    counts of atoms leave one thread waiting. A share depends only on the
    state, so a run repeats itself exactly on the same number of threads.
+   Without a plastic material the shares are equal counts.
 ------------------------------------------------------------------------- */
 
 // the cost model, in units of one partner's gather and scatter (measured on the Taylor bar)
@@ -82,6 +84,17 @@ constexpr double PARTICLE_COST = 6.0, RETURN_MAP_COST = 12.0, FLOW_COST = 16.0;
 
 template <class Base> void PairCSPHOMP<Base>::balance_threads(int nlocal, int nthreads)
 {
+  // an elastic body costs about the same per atom: the equal counts of OPENMP's loop_setup_thr,
+  // without a walk over the atoms
+  bool plastic = false;
+  for (int type = 1; type <= this->atom->ntypes; type++)
+    plastic = plastic || this->materials[type].plastic();
+  thread_first.assign(nthreads + 1, nlocal);
+  if (!plastic) {
+    const int share = 1 + nlocal / nthreads;
+    for (int tid = 0; tid < nthreads; tid++) thread_first[tid] = std::min(tid * share, nlocal);
+    return;
+  }
   std::vector<double> &cost = thread_cost;
   cost.resize(nlocal + 1);
   cost[0] = 0.0;
@@ -98,7 +111,6 @@ template <class Base> void PairCSPHOMP<Base>::balance_threads(int nlocal, int nt
     }
     cost[j + 1] = cost[j] + own;
   }
-  thread_first.assign(nthreads + 1, nlocal);
   thread_first[0] = 0;
   int j = 0;
   for (int tid = 1; tid < nthreads; tid++) {
