@@ -24,7 +24,10 @@ namespace detail {
 
   constexpr double UNIT_ROUNDOFF = 1.1102230246251565e-16;    // 2^-53
 
-  inline Mat3 symmetric_part(const Mat3 &m) { return 0.5 * (m + m.transpose()); }
+  inline Mat3 symmetric_part(const Mat3 &m)
+  {
+    return 0.5 * (m + m.transpose());
+  }
 
   // f(s) = axes f(lambda) axes^T
   template <typename Function> Mat3 spectral(const Mat3 &s, Function f)
@@ -103,7 +106,9 @@ inline Mat3 log_spd(const Mat3 &b)
       return log_b;
     }
   }
-  return detail::spectral(b, [](double value) { return std::log(value); });
+  return detail::spectral(b, [](double value) {
+    return std::log(value);
+  });
 }
 
 // exp z of a symmetric z: the Taylor series of exp(z - t I), t = tr z / 3, times exp(t)
@@ -115,12 +120,14 @@ inline Mat3 exp_symmetric(const Mat3 &z)
   const Mat3 deviator_sq = deviator * deviator;
   const double size = std::sqrt(deviator_sq.trace());
   if (size >= SERIES_LIMIT)
-    return detail::spectral(z, [](double value) { return std::exp(value); });
+    return detail::spectral(z, [](double value) {
+      return std::exp(value);
+    });
   // the terms after size^n / n! sum to less than twice the next one
   int terms = 1;
-  for (double term = size; term > 0.5 * detail::UNIT_ROUNDOFF; term *= size / (terms + 1))
-    terms++;
-  return std::exp(mean) * detail::power_series(deviator, deviator_sq, terms, detail::EXP_SERIES.value);
+  for (double term = size; term > 0.5 * detail::UNIT_ROUNDOFF; term *= size / (terms + 1)) terms++;
+  return std::exp(mean) *
+      detail::power_series(deviator, deviator_sq, terms, detail::EXP_SERIES.value);
 }
 
 }    // namespace CSPH

@@ -307,9 +307,8 @@ double PairCSPH::wave_crossing_time(int groupbit) const
       spacing_sq = std::min(spacing_sq, dx * dx + dy * dy + dz * dz);
     }
     const double spacing = std::max(std::sqrt(spacing_sq), continuum_spacing(j));
-    local_min = std::min(local_min,
-                         CSPH::crossing_time(spacing, stiffest_modulus(type[j]), density,
-                                             force->ftm2v));
+    local_min = std::min(
+        local_min, CSPH::crossing_time(spacing, stiffest_modulus(type[j]), density, force->ftm2v));
   }
   double global_min = DBL_MAX;
   MPI_Allreduce(&local_min, &global_min, 1, MPI_DOUBLE, MPI_MIN, world);

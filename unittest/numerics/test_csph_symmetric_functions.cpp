@@ -19,7 +19,7 @@ Mat3 random_rotation(std::mt19937 &random)
   return Eigen::AngleAxisd(normal(random), axis.normalized()).toRotationMatrix();
 }
 
-// R diag(exp(2 strain)) R^T: a left Cauchy-Green tensor with principal log strains `strain`
+// R diag(exp(logs)) R^T, R a random rotation: a tensor whose logarithm has principal values `logs`
 Mat3 tensor_with_logs(const Vec3 &logs, std::mt19937 &random)
 {
   const Mat3 R = random_rotation(random);
