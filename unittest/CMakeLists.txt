@@ -15,7 +15,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/numerics/CMakeLists.txt")
 endif()
 
 # physics through LAMMPS
-foreach(name tlsph ulsph errors)
+foreach(name tlsph ulsph errors pair_contact)
   add_executable(test_csph_${name} physics/test_csph_${name}.cpp physics/csph_test_main.cpp)
   target_link_libraries(test_csph_${name} PRIVATE lammps GTest::GTest Eigen3::Eigen)
   target_include_directories(test_csph_${name} PRIVATE physics ${CMAKE_SOURCE_DIR}/src/CSPH)
@@ -58,6 +58,10 @@ csph_add_test(CSPH:mpi:kill_and_resume ${CSPH_PYTHON}
 csph_add_test(CSPH:mpi:partner_beyond_ghost_cutoff ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_errors_mpi.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp>)
+csph_add_test(CSPH:mpi:contact_rings_ranks_restart ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_contact.py ${MPIEXEC_PROGRAM}
+              $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/rings/in.rings
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.rings_continue)
 csph_add_test(CSPH:mpi:hybrid_wall_contact ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_hybrid.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/runs/in.hybrid)
@@ -103,7 +107,7 @@ set_tests_properties(CSPH:stock:cmake_build_bar PROPERTIES TIMEOUT 2400 RUN_SERI
 # everything the suite runs, so that one build target prepares it
 add_custom_target(csph-tests)
 add_dependencies(csph-tests lmp test_pair_style test_fix_timestep)
-foreach(name tlsph ulsph errors)
+foreach(name tlsph ulsph errors pair_contact)
   add_dependencies(csph-tests test_csph_${name})
 endforeach()
 if(CSPH_NUMERICS_TESTS)

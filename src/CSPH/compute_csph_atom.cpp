@@ -27,6 +27,7 @@
 #include "force.h"
 #include "memory.h"
 #include "pair_csph.h"
+#include "pair_csph_contact.h"
 #include "update.h"
 
 #include <cmath>
@@ -35,15 +36,16 @@ using namespace LAMMPS_NS;
 using CSPH::Mat3;
 
 static const char *const KEYWORDS =
-    "J, F, stress, vonmises, energy, plastic_strain, plastic_work, partners, nonaffine or "
-    "hourglass";
+    "J, F, stress, vonmises, energy, plastic_strain, plastic_work, partners, nonaffine, "
+    "hourglass or overlap";
 
 /* ----------------------------------------------------------------------
    compute ID group csph/atom keyword ...
 ------------------------------------------------------------------------- */
 
 ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), ncolumns(0), nmax(0), midpoints(false), values(nullptr), pair(nullptr)
+    Compute(lmp, narg, arg), ncolumns(0), nmax(0), midpoints(false), values(nullptr), pair(nullptr),
+    contact(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute csph/atom", error);
   int columns = 0;
@@ -80,6 +82,9 @@ ComputeCSPHAtom::ComputeCSPHAtom(LAMMPS *lmp, int narg, char **arg) :
       quantities.push_back(HOURGLASS);
       columns += 1;
       midpoints = true;
+    } else if (key == "overlap") {
+      quantities.push_back(OVERLAP);
+      columns += 1;
     } else {
       error->all(FLERR, iarg, "Compute csph/atom: unknown keyword {}; expected {}", key, KEYWORDS);
     }
@@ -101,6 +106,11 @@ ComputeCSPHAtom::~ComputeCSPHAtom()
 void ComputeCSPHAtom::init()
 {
   pair = PairCSPH::instance(lmp, "Compute csph/atom");
+  contact = PairCSPHContact::find(lmp);
+  for (const auto quantity : quantities)
+    if (quantity == OVERLAP && !contact)
+      error->all(FLERR, Error::NOLASTLINE, "Compute csph/atom overlap requires pair_style {}",
+                 "csph/contact (a sub-style of pair_style hybrid/overlay)");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -167,6 +177,9 @@ void ComputeCSPHAtom::fill(int i, double *row) const
         break;
       case HOURGLASS:
         row[n++] = nonaffine(i, true);
+        break;
+      case OVERLAP:
+        row[n++] = contact->overlap(i);
         break;
     }
   }

@@ -43,13 +43,15 @@ class ComputeCSPHAtom : public Compute {
     PLASTIC_WORK,
     PARTNERS,
     NONAFFINE,
-    HOURGLASS
+    HOURGLASS,
+    OVERLAP
   };
   std::vector<Quantity> quantities;
   int ncolumns, nmax;
   bool midpoints;    // the hourglass indicator needs F of the ghost atoms
   double **values;
   class PairCSPH *pair;
+  class PairCSPHContact *contact;    // for the overlap
   void fill(int, double *) const;
   double nonaffine(int, bool midpoint) const;
 };

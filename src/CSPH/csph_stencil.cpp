@@ -116,8 +116,14 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
   };
   inside.clear();
   double distance = 0.0;
+  const bool restricted = client.restricts_partners();
+  const tagint *kept = store->ids(j);
+  const int nkept = store->count(j);
   for (const int k : candidates) {
     if (tag[k] == tag[j] || !is_member[k]) continue;
+    // the client's restrictions keep new partners out, never drop one the row has
+    if (restricted && !client.bonded(j, k) && !std::binary_search(kept, kept + nkept, tag[k]))
+      continue;
     // with a metric, partners must also lie within the support in the search positions, so
     // that any candidate list reaching the support finds the same partners; the cheaper test
     // comes first

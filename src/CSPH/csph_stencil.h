@@ -87,6 +87,10 @@ class CSPHStencilClient {
   virtual bool member(int i) const = 0;                   // atom i is part of the body
   virtual double support(int j) const = 0;                // support radius of owned atom j
   virtual double hourglass_stiffness(int j) const = 0;    // alpha times its modulus
+  // whether some pairs of members may not become partners, and whether atoms j and k may (a
+  // partner that the row of j has stays)
+  virtual bool restricts_partners() const { return false; }
+  virtual bool bonded(int /*j*/, int /*k*/) const { return true; }
 };
 
 // How a form of the updated Lagrangian changes a build: the support of a particle, the fit of

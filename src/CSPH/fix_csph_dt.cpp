@@ -23,8 +23,10 @@
 #include "modify.h"
 #include "output.h"
 #include "pair_csph.h"
+#include "pair_csph_contact.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -90,9 +92,15 @@ void FixCSPHDt::end_of_step()
 
 double FixCSPHDt::stable_dt() const
 {
-  const double crossing = pair->wave_crossing_time(groupbit);
+  double crossing = pair->wave_crossing_time(groupbit);
   if (crossing <= 0.0)
     error->all(FLERR, "Fix csph/dt: group {} has no atoms", group->names[igroup]);
+  // the penalty of pair_style csph/contact stiffens the particles that touch
+  const PairCSPHContact *contact = PairCSPHContact::find(lmp);
+  if (contact) {
+    const double oscillation = contact->contact_time(groupbit);
+    if (oscillation > 0.0) crossing = std::min(crossing, oscillation);
+  }
   return courant * crossing;
 }
 

@@ -22,6 +22,7 @@
 #include "csph_hourglass.h"
 #include "csph_material.h"
 #include "csph_material_reader.h"
+#include "csph_minimum_image.h"
 #include "csph_stencil.h"
 #include "csph_time_step.h"
 #include "domain.h"
@@ -48,6 +49,8 @@ class PairClient : public CSPHStencilClient {
   bool member(int i) const override { return pair.member(i); }
   double support(int j) const override { return pair.particle_support(j); }
   double hourglass_stiffness(int j) const override { return pair.hourglass_stiffness(j); }
+  bool restricts_partners() const override { return pair.restricts_partners(); }
+  bool bonded(int j, int k) const override { return pair.bonded(j, k); }
 
  private:
   PairCSPH &pair;
@@ -101,9 +104,12 @@ std::string PairCSPH::command() const
    the second match differ (pair_match returns a single match for both)
 ------------------------------------------------------------------------- */
 
+// the body styles, not csph/contact
+static const char *const BODY_STYLES = "^csph/[tu]lsph";
+
 static bool several_csph_styles(Force *force)
 {
-  return force->pair_match("^csph/", 0, 1) != force->pair_match("^csph/", 0, 2);
+  return force->pair_match(BODY_STYLES, 0, 1) != force->pair_match(BODY_STYLES, 0, 2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -111,7 +117,7 @@ static bool several_csph_styles(Force *force)
 PairCSPH *PairCSPH::instance(LAMMPS *lmp, const std::string &command)
 {
   Force *force = lmp->force;
-  auto *pair = dynamic_cast<PairCSPH *>(force->pair_match("^csph/", 0));
+  auto *pair = dynamic_cast<PairCSPH *>(force->pair_match(BODY_STYLES, 0));
   if (pair) return pair;
   if (several_csph_styles(force))
     lmp->error->all(FLERR, Error::NOLASTLINE,
@@ -151,6 +157,32 @@ bool PairCSPH::member(int i) const
 {
   const int t = atom->type[i];
   return setflag[t][t] != 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairCSPH::bonded(int i, int k) const
+{
+  const int ti = atom->type[i], tk = atom->type[k];
+  if (!separate.empty() && separate[ti * (atom->ntypes + 1) + tk]) return false;
+  if (reach.empty() || ti != tk || reach[ti] <= 0.0) return true;
+  double delta[3] = {atom->x0[k][0] - atom->x0[i][0], atom->x0[k][1] - atom->x0[i][1],
+                     atom->x0[k][2] - atom->x0[i][2]};
+  CSPH::minimum_image(domain, delta);
+  return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2] < reach[ti] * reach[ti];
+}
+
+void PairCSPH::set_contact_bodies(const std::vector<char> &separate_types,
+                                  const std::vector<double> &partner_reach)
+{
+  const auto positive = [](double value) {
+    return value > 0.0;
+  };
+  const bool any_separate =
+      std::find(separate_types.begin(), separate_types.end(), 1) != separate_types.end();
+  separate = any_separate ? separate_types : std::vector<char>();
+  const bool any_reach = std::any_of(partner_reach.begin(), partner_reach.end(), positive);
+  reach = any_reach ? partner_reach : std::vector<double>();
 }
 
 /* ---------------------------------------------------------------------- */

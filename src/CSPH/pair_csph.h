@@ -68,6 +68,15 @@ class PairCSPH : public Pair {
   double hourglass_coefficient() const { return hourglass; }
   // atom i belongs to the body of this style: its type has CSPH coefficients
   bool member(int i) const;
+  // what pair_style csph/contact asks of the stencils built after it: per pair of types
+  // (ntypes+1 squared, row-major) 1 where the types are separate bodies that no stencil joins,
+  // and per type of a body with self contact (0: none) the initial (x0) distance from which
+  // on its particles touch instead of becoming partners
+  void set_contact_bodies(const std::vector<char> &separate_types,
+                          const std::vector<double> &partner_reach);
+  // owned or ghost atoms i and k may be stencil partners (see set_contact_bodies)
+  bool bonded(int i, int k) const;
+  bool restricts_partners() const { return !separate.empty() || !reach.empty(); }
   // the name of this style in messages, also as a sub-style of hybrid
   std::string command() const;
   // whether the last pair_style command gave this keyword
@@ -116,6 +125,8 @@ class PairCSPH : public Pair {
   std::vector<double> hourglass_limit;        // per atom type: its non-affine strain limit e_y
                                               // (csph_hourglass.h), 0: unlimited
   std::vector<std::string> settings_given;    // keywords of the last pair_style command
+  std::vector<char> separate;                 // see set_contact_bodies(); empty: none
+  std::vector<double> reach;                  // see set_contact_bodies(); empty: none
   class FixCSPHPartners *fix_partners;
   class CSPHStencil *partners;
   class CSPHStencilClient *client;

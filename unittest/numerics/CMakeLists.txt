@@ -28,7 +28,7 @@ set(_csph_numerics_include "${CMAKE_SOURCE_DIR}/src/CSPH")
 
 set(_csph_numerics_tests)
 foreach(_name kernel correction hessian material hourglass plasticity convected
-              symmetric_functions)
+              symmetric_functions contact)
   set(_target test_csph_${_name})
   list(APPEND _csph_numerics_tests ${_target})
   add_executable(${_target} ${_target}.cpp)
