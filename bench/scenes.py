@@ -1,11 +1,13 @@
 """The scenes of the benchmark suite, by name, and the 1-D bar. The others live beside it:
 scenes_convergence.py (plate, cantilever, cylinder), scenes_hard.py (the hard cases with their
-pass/fail criteria), scenes_performance.py (cost and memory of the cylinder), scenes_taylor.py
+pass/fail criteria), scenes_performance.py (cost and memory of the cylinder), scenes_contact.py
+(colliding rings, crushed ring, symmetric Taylor impact), scenes_taylor.py
 and scenes_flow.py (the opt-in Taylor bar and flow round a disc); scenes_common.py holds what
 they share. See doc/benchmarks.md for what
 the numbers mean."""
 import math
 
+import scenes_contact
 import scenes_convergence as convergence_scenes
 import scenes_flow
 import scenes_hard
@@ -15,7 +17,7 @@ from report import cost
 from runner import failure_note
 from scenes_common import ETA_1D, MACHDYN, formulations, bar_run, bar_measure, finish_scene
 
-ALL = ["bar", "plate", "cantilever", "cylinder", "hard", "performance"]
+ALL = ["bar", "plate", "cantilever", "cylinder", "hard", "performance", "contact"]
 OPTIONAL = ["taylor", "flow"]    # not run by default: half an hour at their finest spacings
 
 
@@ -23,7 +25,8 @@ def run_scene(name, runner, quick, info):
     return {"bar": bar, "plate": convergence_scenes.plate,
             "cantilever": convergence_scenes.cantilever, "cylinder": convergence_scenes.cylinder,
             "hard": scenes_hard.hard_cases, "performance": scenes_performance.performance,
-            "taylor": scenes_taylor.taylor, "flow": scenes_flow.flow}[name](runner, quick, info)
+            "taylor": scenes_taylor.taylor, "flow": scenes_flow.flow,
+            "contact": scenes_contact.contact}[name](runner, quick, info)
 
 
 # ---------------------------------------------------------------- 1-D bar

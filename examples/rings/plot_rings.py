@@ -28,7 +28,7 @@ def summary(label, history):
           f"rebound speed {-history[-1, 8]:.4f} m/s (approach {history[0, 8]:.4f})")
 
 
-def plot_energies(runs):
+def plot_energies(runs, out="rings_energy.png"):
     figure, axes = plt.subplots(figsize=(7, 4.2))
     styles = ["-", "--", ":", "-."]
     for (label, history), style in zip(runs, styles):
@@ -41,7 +41,7 @@ def plot_energies(runs):
     axes.set_title("Colliding rubber rings, csph/contact")
     axes.legend(fontsize=7, ncol=2)
     figure.tight_layout()
-    figure.savefig("rings_energy.png", dpi=120)
+    figure.savefig(out, dpi=120)
 
 
 def plot_snapshots(label, prefix):

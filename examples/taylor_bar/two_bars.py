@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Writes the data file of the symmetric Taylor impact (in.taylor_symmetric) from a bar of
-make_cylinder.py: the bar (type 1) and its copy (type 2) shifted by -L0 along z, current and
+"""Writes the data file of the symmetric Taylor impact (in.taylor_bar -var symmetric yes) from a
+bar of make_cylinder.py: the bar (type 1) and its copy (type 2) shifted by -L0 along z, current and
 reference positions alike, so that the copy's top layer lies one layer distance below the
 bar's bottom layer: the two impact faces touch, particle facing particle.
 Usage: two_bars.py <bar data file> <length L0> <output>"""
@@ -15,6 +15,7 @@ def main():
     count = len(atoms)
     copies = []
     for words in atoms:
+        words[1] = "1"    # make_cylinder.py marks its end layers with types 3 and 4
         values = words[:]
         values[0] = str(int(words[0]) + count)
         values[1] = "2"
