@@ -10,7 +10,7 @@ import re
 import numpy as np
 
 from report import cost, write_table
-from runner import Run, example, failure_note
+from runner import Run, example, failure_note, here
 
 COLUMNS = ["scene", "formulation", "resolution", "particles", "steps", "wall_s",
            "us_per_particle_step", "energy_balance", "largest_overlap", "touching_pairs",
@@ -34,12 +34,32 @@ def module(folder, name):
 def rings_run(label, body, settings="", **variables):
     name = f"rings_{label}"
     args = ["-in", example("rings", "in.rings"), "-var", "out", name, "-var", "body", body,
-            "-var", "settings", settings]
+            "-var", "settings", settings, "-var", "geometry", example("rings", "rings.geometry")]
     for key, value in variables.items():
         args += ["-var", key, str(value)]
     run = Run(name, args)
     run.label = label
     return run
+
+
+def machdyn_rings_run():
+    """MACHDYN's smd/tlsph (hg 10, no artificial viscosity) with smd/hertz on the same rings; a
+    Hertz stiffness of 100 E (at E, the rings pass through each other)"""
+    run = Run("rings_MACHDYN", ["-in", here("in.machdyn_rings"), "-var", "out", "rings_MACHDYN",
+                                "-var", "stiffness", "1.0e9", "-var", "geometry",
+                                example("rings", "rings.geometry")])
+    run.label = "MACHDYN smd/tlsph hg10 + smd/hertz 100 E"
+    return run
+
+
+def machdyn_rings_row(runner, run):
+    history = np.loadtxt(runner.path(f"{run.name}.energy.dat"))
+    total = history[:, 5]
+    return dict(cost(run, float("nan")), scene="rings", formulation=run.label, resolution="1 mm",
+                particles=run.log.get("atoms"),
+                energy_balance=np.max(np.abs(total - total[0])) / total[0],
+                measure=f"rebound {-history[-1, 6]:.3f} m/s",
+                against=f"approach {history[0, 6]:.3f} m/s", note=failure_note(run))
 
 
 def crush_run(label, body, settings="", self_contact="yes"):
@@ -139,9 +159,11 @@ def contact(runner, quick, info):
     crush = [crush_run("TL", "csph/tlsph"), crush_run("UL20", "csph/ulsph", "update 20"),
              crush_run("TL_no_self_contact", "csph/tlsph", self_contact="no")]
     wall, symmetric = taylor_runs(runner)
-    runner.execute(rings + crush + [wall, symmetric])
+    peers = [] if quick else [machdyn_rings_run()]    # a minute on one core
+    runner.execute(rings + crush + [wall, symmetric] + peers)
     runner.execute(costs, jobs=1)    # timed alone
-    rows = rings_rows(runner, rings + costs) + crush_rows(runner, crush)
+    rows = rings_rows(runner, rings + costs) + [machdyn_rings_row(runner, run) for run in peers]
+    rows += crush_rows(runner, crush)
     rows += taylor_rows(runner, wall, symmetric)
     for row in rows:
         for key in COLUMNS:

@@ -10,12 +10,13 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 lmp=$(realpath "${1:-$here/../../build/lmp}")
 mkdir -p "$here/out"
 cd "$here/out"
-"$lmp" -in ../in.rings -var out tl -log tl.log -screen none
-"$lmp" -in ../in.rings -var out ul20 -var body csph/ulsph -var settings "update 20" -log ul20.log \
+rings=(-in ../in.rings -var geometry ../rings.geometry)
+"$lmp" "${rings[@]}" -var out tl -log tl.log -screen none
+"$lmp" "${rings[@]}" -var out ul20 -var body csph/ulsph -var settings "update 20" -log ul20.log \
     -screen none
 # cost per step with and without contact over the first 1.3 ms (one run, one timing breakdown)
-"$lmp" -in ../in.rings -var out cost_contact -var tend 1.3e-3 -log cost_contact.log -screen none
-"$lmp" -in ../in.rings -var out cost_none -var contact no -var tend 1.3e-3 -log cost_none.log \
+"$lmp" "${rings[@]}" -var out cost_contact -var tend 1.3e-3 -log cost_contact.log -screen none
+"$lmp" "${rings[@]}" -var out cost_none -var contact no -var tend 1.3e-3 -log cost_none.log \
     -screen none
 {
   echo "# Colliding rings (examples/rings/run.sh)"

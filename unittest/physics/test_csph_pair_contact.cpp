@@ -5,6 +5,7 @@
 #include "csph_test_fixture.h"
 
 #include "csph_stencil.h"
+#include "update.h"
 #include "pair_csph.h"
 
 #include <cmath>
@@ -235,6 +236,22 @@ TEST_F(CSPHContact, SeparateBodiesShareNoStencil)
         }
         EXPECT_EQ(joined > 0, c.joined) << joined << " partners across the blocks";
     }
+}
+
+// fix csph/dt takes the contact's time (2/C*) sqrt(m / sum k) of a particle in contact when
+// it is shorter than the wave crossing time: a penalty 400 times the material's, four pairs
+// head on, one contact per particle
+TEST_F(CSPHContact, StiffContactShortensTheTimeStep)
+{
+    two_blocks(4, 4.3, 0.0, 1, 2, "csph/tlsph", {"1 2"}, "stiffness 400");
+    commands({"fix dt all csph/dt 0.3", "run 0 post no"});
+    const double apart = lmp->update->dt;
+    shift_type(2, -0.4);
+    command("run 0 post no");
+    ASSERT_EQ(touching_pairs(), 4.0);
+    const double stiffness = 400.0 * CONTACT_STIFFNESS;
+    EXPECT_NEAR(lmp->update->dt, 0.3 * 2.0 / 1.10 * std::sqrt(1000.0 / stiffness), 1e-12);
+    EXPECT_LT(lmp->update->dt, 0.5 * apart);
 }
 
 TEST_F(CSPHContact, Errors)

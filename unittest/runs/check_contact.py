@@ -20,6 +20,7 @@ NUMBER = r"([-+0-9.eE]+)"
 INITIAL = re.compile(rf"CSPH rings: ring speed {NUMBER} m/s, initial energy {NUMBER} J/m")
 FINAL = re.compile(rf"CSPH rings: final energy {NUMBER} J/m")
 END = 2.5e-3
+GEOMETRY = os.path.join(os.path.dirname(rings), "rings.geometry")
 
 
 def launch(scratch, name, script, ranks=1, threads=0, **variables):
@@ -37,7 +38,8 @@ def launch(scratch, name, script, ranks=1, threads=0, **variables):
 
 
 def run(scratch, name, ranks=1, threads=0, **variables):
-    state = launch(scratch, name, rings, ranks, threads, dx=0.002, tend=END, **variables)
+    state = launch(scratch, name, rings, ranks, threads, dx=0.002, tend=END, geometry=GEOMETRY,
+                   **variables)
     log = open(os.path.join(scratch, name + ".log")).read()
     initial = float(INITIAL.search(log).group(2))
     final = float(FINAL.search(log).group(1))
@@ -64,7 +66,7 @@ with tempfile.TemporaryDirectory() as scratch:
         print(f"{ranks} ranks against 1: largest difference {gap:.2e}")
         if gap > 1e-9:
             failures.append(f"{ranks} ranks differ from 1 by {gap}")
-    launch(scratch, "first", rings, dx=0.002, tend=1.2e-3, restart=1)
+    launch(scratch, "first", rings, dx=0.002, tend=1.2e-3, restart=1, geometry=GEOMETRY)
     resumed = launch(scratch, "resumed", resume, restart_file="first.restart", tend=END)
     gap = difference(serial, resumed)
     print(f"restart at 1.2 ms against the uninterrupted run: largest difference {gap:.2e}")
