@@ -227,7 +227,9 @@ def doc_entry(name, page, description=None, omp=False):
 
 COMMANDS = LineList(r"^   \* :doc:`([^ `]+)")
 STYLES = LineList(r"^\* :doc:`([^ `]+)")
-STYLE_TABLE = (("pair", "csph/tlsph", "pair_csph_tlsph", True,
+STYLE_TABLE = (("pair", "csph/contact", "pair_csph_contact", False,
+                "penalty contact between CSPH bodies and within one"),
+               ("pair", "csph/tlsph", "pair_csph_tlsph", True,
                 "corrected SPH for solids, total Lagrangian"),
                ("pair", "csph/ulsph", "pair_csph_ulsph", True,
                 "corrected SPH for solids, updated Lagrangian"),
