@@ -166,10 +166,15 @@ bool PairCSPH::bonded(int i, int k) const
   const int ti = atom->type[i], tk = atom->type[k];
   if (!separate.empty() && separate[ti * (atom->ntypes + 1) + tk]) return false;
   if (reach.empty() || ti != tk || reach[ti] <= 0.0) return true;
+  return initial_distance_squared(i, k) < reach[ti] * reach[ti];
+}
+
+double PairCSPH::initial_distance_squared(int i, int k) const
+{
   double delta[3] = {atom->x0[k][0] - atom->x0[i][0], atom->x0[k][1] - atom->x0[i][1],
                      atom->x0[k][2] - atom->x0[i][2]};
   CSPH::minimum_image(domain, delta);
-  return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2] < reach[ti] * reach[ti];
+  return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
 }
 
 void PairCSPH::set_contact_bodies(const std::vector<char> &separate_types,

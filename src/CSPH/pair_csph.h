@@ -77,6 +77,8 @@ class PairCSPH : public Pair {
   // owned or ghost atoms i and k may be stencil partners (see set_contact_bodies)
   bool bonded(int i, int k) const;
   bool restricts_partners() const { return !separate.empty() || !reach.empty(); }
+  // the squared distance of atoms i and k in the initial configuration x0 (closest image)
+  double initial_distance_squared(int i, int k) const;
   // the name of this style in messages, also as a sub-style of hybrid
   std::string command() const;
   // whether the last pair_style command gave this keyword

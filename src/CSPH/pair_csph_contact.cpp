@@ -21,7 +21,6 @@
 #include "comm.h"
 #include "csph_contact.h"
 #include "csph_material.h"
-#include "csph_minimum_image.h"
 #include "csph_stencil.h"
 #include "domain.h"
 #include "error.h"
@@ -218,11 +217,8 @@ double PairCSPHContact::pair_stiffness(int ti, int tj, double spacing_mean) cons
 // whether atoms i and j of one body started within its self contact reach
 bool PairCSPHContact::started_near(int i, int j) const
 {
-  double **x0 = atom->x0;
-  double delta[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
-  CSPH::minimum_image(domain, delta);
   const double reach = self_reach[atom->type[i]];
-  return delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2] < reach * reach;
+  return body->initial_distance_squared(i, j) < reach * reach;
 }
 
 // whether the stencil row of owned atom i lists atom j (rows are in ascending ID order)
