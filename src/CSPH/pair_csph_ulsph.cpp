@@ -201,6 +201,16 @@ void PairCSPHULSPH::begin_reference()
   last_update = update->ntimestep;
 }
 
+/* ----------------------------------------------------------------------
+   pair_style hybrid trims the lists of a sub-style to its cutoff: the
+   cutoff reaches as far as the form's candidate list, margin included
+------------------------------------------------------------------------- */
+
+double PairCSPHULSPH::init_one(int i, int j)
+{
+  return std::max(PairCSPH::init_one(i, j), form->list_reach());
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairCSPHULSPH::compute(int eflag, int vflag)

@@ -36,6 +36,7 @@ class PairCSPHULSPH : public PairCSPH {
   ~PairCSPHULSPH() override;
   void settings(int, char **) override;
   void init_style() override;
+  double init_one(int, int) override;
   void compute(int, int) override;
   void setup() override;
   void finish() override;

@@ -82,7 +82,14 @@ void CSPHULForm::request_list()
   }
   // built on the spot from current positions, as far as a regular list would reach
   auto request = neighbor->add_request(&pair, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  request->set_cutoff(pair.largest_support() + list_margin());
+  request->set_cutoff(list_reach());
+}
+
+/* ---------------------------------------------------------------------- */
+
+double CSPHULForm::list_reach() const
+{
+  return pair.largest_support() + list_margin();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -82,6 +82,9 @@ class CSPHULForm : protected Pointers, public CSPHRowRule {
   virtual void unpack_reverse_comm(int, const int *, const double *) {}
   virtual double memory_usage() const { return 0.0; }
 
+  // how far its candidate lists reach: the largest support and the form's margin
+  double list_reach() const;
+
  protected:
   PairCSPH &pair;
   int update_every;

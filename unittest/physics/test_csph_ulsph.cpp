@@ -77,7 +77,10 @@ TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
             command("clear");
             rng.seed(99);
             make_block(5, 5, 5, 0.2);
-            commands({"pair_style " + style + " " + hourglass, NEOHOOKEAN, "run 0 post no"});
+            // the styles' cutoffs differ, and with them the order in which LAMMPS sorts the
+            // atoms: keep the order, so that the same random displacements meet the same atoms
+            commands({"atom_modify sort 0 0.0", "pair_style " + style + " " + hourglass,
+                      NEOHOOKEAN, "run 0 post no"});
             const Mat3 A = random_deformation(0.1);
             set_positions([&](const Vec3 &X) -> Vec3 {
                 return A * X;
@@ -381,7 +384,8 @@ TEST_F(ULSPH, ConvectedEqualsTotalLagrangianWhilePartnersStay)
         command("clear");
         rng.seed(7);
         make_block(6, 6, 6, 0.0);
-        commands({"pair_style " + style, NEOHOOKEAN, "run 0 post no"});
+        // the same atom order for both styles (see WithoutUpdatesEqualsTotalLagrangian)
+        commands({"atom_modify sort 0 0.0", "pair_style " + style, NEOHOOKEAN, "run 0 post no"});
         for (int stage = 1; stage <= 3; stage++) {
             Mat3 A = (1.04 + 0.01 * stage) * Mat3::Identity();
             A(0, 1) = 0.02 * stage;
