@@ -79,8 +79,8 @@ TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
             make_block(5, 5, 5, 0.2);
             // the styles' cutoffs differ, and with them the order in which LAMMPS sorts the
             // atoms: keep the order, so that the same random displacements meet the same atoms
-            commands({"atom_modify sort 0 0.0", "pair_style " + style + " " + hourglass,
-                      NEOHOOKEAN, "run 0 post no"});
+            commands({"atom_modify sort 0 0.0", "pair_style " + style + " " + hourglass, NEOHOOKEAN,
+                      "run 0 post no"});
             const Mat3 A = random_deformation(0.1);
             set_positions([&](const Vec3 &X) -> Vec3 {
                 return A * X;
@@ -105,10 +105,10 @@ TEST_F(ULSPH, WithoutUpdatesEqualsTotalLagrangian)
 // particle
 TEST_F(ULSPH, AffineMotionStaysExactAcrossUpdates)
 {
-    for (const char *style :
-         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient incremental",
-          "csph/ulsph update 1 gradient incremental eta 0.3",
-          "csph/ulsph update 1 gradient convected"}) {
+    for (const char *style : {"csph/ulsph update 1 gradient direct distortion 0",
+                              "csph/ulsph update 1 gradient incremental",
+                              "csph/ulsph update 1 gradient incremental eta 0.3",
+                              "csph/ulsph update 1 gradient convected"}) {
         command("clear");
         make_block(6, 6, 6, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -131,9 +131,8 @@ TEST_F(ULSPH, AffineMotionStaysExactAcrossUpdates)
 // after a stretch of 1.5)
 TEST_F(ULSPH, UpdateRebuildsPartnersInCurrentConfiguration)
 {
-    for (const char *style :
-         {"csph/ulsph update 1 gradient direct distortion 0.3",
-          "csph/ulsph update 1 gradient incremental"}) {
+    for (const char *style : {"csph/ulsph update 1 gradient direct distortion 0.3",
+                              "csph/ulsph update 1 gradient incremental"}) {
         command("clear");
         make_block(7, 7, 7, 0.0);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -217,10 +216,10 @@ TEST_F(ULSPH, WiderRowsKeepTheOtherRows)
 // hourglass)
 TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 {
-    for (const char *style :
-         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient incremental",
-          "csph/ulsph update 1 gradient incremental eta 0.3",
-          "csph/ulsph update 1 gradient convected"}) {
+    for (const char *style : {"csph/ulsph update 1 gradient direct distortion 0",
+                              "csph/ulsph update 1 gradient incremental",
+                              "csph/ulsph update 1 gradient incremental eta 0.3",
+                              "csph/ulsph update 1 gradient convected"}) {
         command("clear");
         make_block(5, 5, 5, 0.2);
         commands({std::string("pair_style ") + style, NEOHOOKEAN, "run 0 post no"});
@@ -258,8 +257,8 @@ TEST_F(ULSPH, ForcesAreMinusEnergyGradientBetweenUpdates)
 // stress and force
 TEST_F(ULSPH, RotationThroughUpdatesStaysStressFree)
 {
-    for (const char *style :
-         {"csph/ulsph update 1 gradient direct distortion 0", "csph/ulsph update 1 gradient convected"}) {
+    for (const char *style : {"csph/ulsph update 1 gradient direct distortion 0",
+                              "csph/ulsph update 1 gradient convected"}) {
         command("clear");
         rotate_through_updates(style);
     }
@@ -359,7 +358,7 @@ TEST_F(ULSPH, EveryKeywordSurvivesRestart)
         command("clear");
         make_block(6, 1, 1, 0.0);
         commands({"pair_style " + style, NEOHOOKEAN, "run 0 post no"});
-        const std::string given = settings();
+        const std::string given              = settings();
         const std::vector<std::string> words = LAMMPS_NS::utils::split_words(style);
         for (size_t w = 1; w + 1 < words.size(); w += 2)
             EXPECT_NE(given.find(words[w] + " " + words[w + 1]), std::string::npos)
@@ -387,7 +386,7 @@ TEST_F(ULSPH, ConvectedEqualsTotalLagrangianWhilePartnersStay)
         // the same atom order for both styles (see WithoutUpdatesEqualsTotalLagrangian)
         commands({"atom_modify sort 0 0.0", "pair_style " + style, NEOHOOKEAN, "run 0 post no"});
         for (int stage = 1; stage <= 3; stage++) {
-            Mat3 A = (1.04 + 0.01 * stage) * Mat3::Identity();
+            Mat3 A  = (1.04 + 0.01 * stage) * Mat3::Identity();
             A(0, 1) = 0.02 * stage;
             set_positions([&](const Vec3 &X) -> Vec3 {
                 return A * X;
@@ -424,25 +423,69 @@ TEST_F(ULSPH, ConvectedRebuildKeepsStrainEnergyAndStress)
             return Vec3(X[0] + 0.3 * X[1], X[1], 0.8 * X[2]);
         });
         shake_positions(0.05);
-        step();    // step 1: no update, the state of this step
+        step(); // step 1: no update, the state of this step
         double **before = peratom("energy stress");
         std::vector<std::vector<double>> saved(nlocal(), std::vector<double>(7));
         for (int i = 0; i < nlocal(); i++)
             for (int c = 0; c < 7; c++)
                 saved[i][c] = before[i][c];
         const double updates = counter("reference_updates");
-        step();    // step 2: the update rebuilds every row at the same positions
+        step(); // step 2: the update rebuilds every row at the same positions
         EXPECT_EQ(counter("reference_updates"), updates + 1.0);
-        double **after = peratom("energy stress");
+        double **after      = peratom("energy stress");
         double worst_energy = 0.0, worst_stress = 0.0, scale = 0.0;
         for (int i = 0; i < nlocal(); i++) {
             worst_energy = std::max(worst_energy, std::abs(after[i][0] - saved[i][0]));
             for (int c = 1; c < 7; c++) {
                 worst_stress = std::max(worst_stress, std::abs(after[i][c] - saved[i][c]));
-                scale = std::max(scale, std::abs(saved[i][c]));
+                scale        = std::max(scale, std::abs(saved[i][c]));
             }
         }
         EXPECT_LT(worst_stress, 1.0e-9 * scale) << material;
         EXPECT_LT(worst_energy, 1.0e-9 * scale) << material;
+    }
+}
+
+// as a sub-style of pair_style hybrid/overlay (beside a pair style that does nothing) the
+// convected form moves the atoms as it does alone: LAMMPS trims a sub-style's lists to its
+// cutoff, which must reach the partners the form keeps beyond the support (update 20: the
+// form's own occasional list); a shear flow makes partners come and go. Without the margin in
+// the cutoff the two differ by 0.16 here
+TEST_F(ULSPH, SubStyleOfHybridMovesAsThePlainStyle)
+{
+    std::vector<Vec3> alone;
+    for (const std::string style :
+         {"csph/ulsph update 20", "hybrid/overlay csph/ulsph update 20 zero 0.5"}) {
+        command("clear");
+        rng.seed(3);
+        make_block(5, 5, 5, 0.1);
+        commands({"atom_modify sort 0 0.0", "pair_style " + style});
+        if (style.rfind("hybrid", 0) == 0)
+            commands({"pair_coeff * * csph/ulsph neohookean mu 1.0e5 kappa 1.0e6 support 2.0",
+                      "pair_coeff * * zero"});
+        else
+            command(NEOHOOKEAN);
+        commands({"comm_modify cutoff 4.0", "neighbor 0.3 bin",
+                  "velocity all ramp vx -8.0 8.0 y 0.0 4.0 units box",
+                  "fix move all csph/integrate", "timestep 0.002", "run 150 post no"});
+        std::vector<Vec3> moved(nlocal());
+        for (int i = 0; i < nlocal(); i++)
+            moved[lmp->atom->tag[i] - 1] = position(i);
+        if (alone.empty()) {
+            alone = moved;
+            // the top layer slides past the bottom one by more than the support
+            double lowest = 0.0, highest = 0.0;
+            for (int i = 0; i < nlocal(); i++) {
+                lowest  = std::min(lowest, position(i).x() - reference(i).x());
+                highest = std::max(highest, position(i).x() - reference(i).x());
+            }
+            const double slide = highest - lowest;
+            EXPECT_GT(slide, 2.0) << "the shear is too small to move partners out of rows";
+            continue;
+        }
+        double worst = 0.0;
+        for (size_t k = 0; k < moved.size(); k++)
+            worst = std::max(worst, (moved[k] - alone[k]).norm());
+        EXPECT_LT(worst, 1.0e-10);
     }
 }
