@@ -38,7 +38,7 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixCSPHDt::FixCSPHDt(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), courant(0.0), pair(nullptr)
+    Fix(lmp, narg, arg), courant(0.0), pair(nullptr), contact(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix csph/dt", error);
   courant = utils::numeric(FLERR, arg[3], false, lmp);
@@ -70,6 +70,7 @@ int FixCSPHDt::setmask()
 void FixCSPHDt::init()
 {
   pair = PairCSPH::instance(lmp, "Fix csph/dt");
+  contact = PairCSPHContact::find(lmp);
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, Error::NOLASTLINE, "Fix csph/dt does not support run_style respa");
 }
@@ -96,7 +97,6 @@ double FixCSPHDt::stable_dt() const
   if (crossing <= 0.0)
     error->all(FLERR, "Fix csph/dt: group {} has no atoms", group->names[igroup]);
   // the penalty of pair_style csph/contact stiffens the particles that touch
-  const PairCSPHContact *contact = PairCSPHContact::find(lmp);
   if (contact) {
     const double oscillation = contact->contact_time(groupbit);
     if (oscillation > 0.0) crossing = std::min(crossing, oscillation);

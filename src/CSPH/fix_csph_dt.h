@@ -38,6 +38,7 @@ class FixCSPHDt : public Fix {
  private:
   double courant;
   class PairCSPH *pair;
+  const class PairCSPHContact *contact;    // nullptr without pair_style csph/contact
   double stable_dt() const;
   void apply(double);
 };

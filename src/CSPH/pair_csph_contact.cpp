@@ -259,9 +259,10 @@ void PairCSPHContact::visit(int i, int j)
   const double r2 = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
   if (r2 >= cutsq[ti][tj]) return;
   const double spacing_mean = 0.5 * (spacing(i) + spacing(j));
+  const double touching_distance = distance_factor * spacing_mean;
   const double k = pair_stiffness(ti, tj, spacing_mean);
   CSPH::PenaltyContact contact;
-  if (!CSPH::penalty_contact(k, distance_factor * spacing_mean, r2, contact)) return;
+  if (!CSPH::penalty_contact(k, touching_distance, r2, contact)) return;
   if (atom->tag[i] == atom->tag[j] || (ti == tj && started_near(i, j)) || partners(i, j)) return;
   double pull[3];
   for (int d = 0; d < 3; d++) pull[d] = 0.5 * contact.force_over_r * delta[d];
@@ -279,8 +280,8 @@ void PairCSPHContact::visit(int i, int j)
     f[j][d] -= pull[d];
   }
   stiffness_sum[i] += k;
-  largest_overlap[i] =
-      std::max(largest_overlap[i], 1.0 - std::sqrt(r2) / (distance_factor * spacing_mean));
+  // (d - r) / d from the penalty's k (d - r)
+  largest_overlap[i] = std::max(largest_overlap[i], contact.normal_force / (k * touching_distance));
   touching++;
   if (evflag)
     ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, 0.5 * contact.energy, 0.0, pull[0],
