@@ -2,7 +2,8 @@
 scenes_convergence.py (plate, cantilever, cylinder), scenes_hard.py (the hard cases with their
 pass/fail criteria), scenes_performance.py (cost and memory of the cylinder), scenes_contact.py
 (colliding rings, crushed ring, symmetric Taylor impact), scenes_taylor.py
-and scenes_flow.py (the opt-in Taylor bar and flow round a disc); scenes_common.py holds what
+and scenes_flow.py (the opt-in Taylor bar and flow round a disc), scenes_locking.py (the opt-in
+tube and Cook's membrane); scenes_common.py holds what
 they share. See doc/benchmarks.md for what
 the numbers mean."""
 import math
@@ -11,6 +12,7 @@ import scenes_contact
 import scenes_convergence as convergence_scenes
 import scenes_flow
 import scenes_hard
+import scenes_locking
 import scenes_performance
 import scenes_taylor
 from report import cost
@@ -18,7 +20,7 @@ from runner import failure_note
 from scenes_common import ETA_1D, MACHDYN, formulations, bar_run, bar_measure, finish_scene
 
 ALL = ["bar", "plate", "cantilever", "cylinder", "hard", "performance", "contact"]
-OPTIONAL = ["taylor", "flow"]    # not run by default: half an hour at their finest spacings
+OPTIONAL = ["taylor", "flow", "locking"]    # not run by default: half an hour and more
 
 
 def run_scene(name, runner, quick, info):
@@ -26,7 +28,8 @@ def run_scene(name, runner, quick, info):
             "cantilever": convergence_scenes.cantilever, "cylinder": convergence_scenes.cylinder,
             "hard": scenes_hard.hard_cases, "performance": scenes_performance.performance,
             "taylor": scenes_taylor.taylor, "flow": scenes_flow.flow,
-            "contact": scenes_contact.contact}[name](runner, quick, info)
+            "contact": scenes_contact.contact,
+            "locking": scenes_locking.locking}[name](runner, quick, info)
 
 
 # ---------------------------------------------------------------- 1-D bar

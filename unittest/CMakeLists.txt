@@ -47,6 +47,9 @@ csph_add_test(CSPH:example:consistent_layouts ${CSPH_PYTHON}
 csph_add_test(CSPH:example:taylor_bar_against_reference ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_taylor.py $<TARGET_FILE:lmp>
               ${CMAKE_SOURCE_DIR}/examples/taylor_bar)
+csph_add_test(CSPH:example:no_locking_tube_and_cook ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_locking.py $<TARGET_FILE:lmp>
+              ${CMAKE_SOURCE_DIR}/examples)
 csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder

@@ -98,26 +98,27 @@ def perturb(atoms, amplitude, seed):
 
 
 def write_data(path, atoms, h, density, title, style="csph", span=None, volume=None):
-    """atoms as (type, position), each of volume h^3 (or volume), in atom style csph or smd;
+    """atoms as (type, position), each of volume h^3 (or volume), or as (type, position, volume),
+    in atom style csph or smd;
     smd bodies have a single type, as MACHDYN's smd/tlsph takes coefficients for I = J only
     and then finds cross-type pairs unset (inputs select the base and the tip by position)"""
     if span is None:
-        span = max(abs(c) for _, p in atoms for c in p) + 3.0
+        span = max(abs(c) for atom in atoms for c in atom[1]) + 3.0
     if style == "smd":
-        atoms = [(1, p) for _, p in atoms]
-    ntypes = max(kind for kind, _ in atoms)
+        atoms = [(1, *rest) for _, *rest in atoms]
+    ntypes = max(atom[0] for atom in atoms)
     with open(path, "w") as out:
         out.write(f"{title}\n\n{len(atoms)} atoms\n{ntypes} atom types\n\n")
         for axis in "xyz":
             out.write(f"{-span:.6f} {span:.6f} {axis}lo {axis}hi\n")
         out.write(f"\nAtoms # {style}\n\n")
-        volume = volume or h ** 3
-        for n, (kind, p) in enumerate(atoms, start=1):
+        for n, (kind, p, *own) in enumerate(atoms, start=1):
+            volume_n = own[0] if own else volume or h ** 3
             coords = " ".join(f"{c:.15g}" for c in p)
             if style == "csph":
-                out.write(f"{n} {kind} {volume:.15g} {density:.15g} {coords} {coords}\n")
+                out.write(f"{n} {kind} {volume_n:.15g} {density:.15g} {coords} {coords}\n")
             else:    # id type mol vfrac rmass radius contact_radius x0 y0 z0 x y z
-                out.write(f"{n} {kind} 1 {volume:.15g} {density * volume:.15g} {h:.15g} "
+                out.write(f"{n} {kind} 1 {volume_n:.15g} {density * volume_n:.15g} {h:.15g} "
                           f"{0.5 * h:.15g} {coords} {coords}\n")
 
 
