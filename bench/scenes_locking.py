@@ -24,7 +24,9 @@ COOK_ACROSS = [8, 16, 32, 64]
 COOK_FE_GRIDS = [8, 16, 32, 64]
 BEND_ACROSS = [10, 20, 40]
 COOK_MU = 80.1938e6
-COOK_KAPPA = {"5000": 400889.8e6, "nu 0.3": 2.0 * 80.1938e6 * 1.3 / 1.2}
+# run name: (label, kappa)
+COOK_KAPPA = {"5000": ("kappa/mu = 5000", 400889.8e6),
+              "nu 0.3": ("nu = 0.3", 2.0 * 80.1938e6 * 1.3 / 1.2)}
 TUBE_COLUMNS = ["scene", "formulation", "resolution", "nu", "particles", "steps", "wall_s",
                 "collapse", "collapse_vs_reference", "collapse_vs_ln", "expansion",
                 "expansion_vs_reference", "expansion_vs_hill", "elastic_vs_reference",
@@ -129,10 +131,10 @@ def extrapolate(tips):
     return c + (c - b) / (ratio - 1.0) if ratio > 1.0 else c, order
 
 
-def cook_run(runner, n, label, kappa):
+def cook_run(runner, n, name_part, label, kappa):
     data = runner.body(f"cook_{n}.data", "--across", str(n),
                        generator=("cook_membrane", "make_cook.py"))
-    name = f"cook_{n}_{label.replace(' ', '_')}"
+    name = f"cook_{n}_{name_part.replace(' ', '_')}"
     run = Run(name, ["-in", example("cook_membrane", "in.cook"), "-var", "data", data, "-var",
                      "across", str(n), "-var", "kappa", repr(kappa), "-var", "out", name])
     run.label, run.resolution = f"CSPH TL, {label}", n
@@ -141,18 +143,18 @@ def cook_run(runner, n, label, kappa):
 
 def cook(runner, quick):
     sizes = COOK_ACROSS[:3] if quick else COOK_ACROSS
-    runs = {label: [cook_run(runner, n, label, kappa) for n in reversed(sizes)]
-            for label, kappa in COOK_KAPPA.items()}
+    runs = {part: [cook_run(runner, n, part, label, kappa) for n in reversed(sizes)]
+            for part, (label, kappa) in COOK_KAPPA.items()}
     runner.execute([run for group in runs.values() for run in group])
     rows, notes = [], []
-    for label, kappa in COOK_KAPPA.items():
+    for part, (label, kappa) in COOK_KAPPA.items():
         tips = cook_reference(runner, COOK_MU, kappa, quick)
         reference, order = extrapolate(tips)
-        notes.append(f"- kappa/mu = {kappa / COOK_MU:.4g}: mixed FE (Taylor-Hood) top-corner "
+        notes.append(f"- {label}: mixed FE (Taylor-Hood) top-corner "
                      "displacement " + ", ".join(f"{tips[g]:.4f}" for g in sorted(tips)) +
                      f" mm on {', '.join(str(g) for g in sorted(tips))} grids; Richardson "
                      f"{reference:.4f} mm (order {order:.2f})")
-        for run in sorted(runs[label], key=lambda r: r.resolution):
+        for run in sorted(runs[part], key=lambda r: r.resolution):
             tip = tip_of(runner, run)
             rows.append(dict(cost(run, float("nan")), scene="cook", formulation=run.label,
                              resolution=f"{run.resolution} columns",
@@ -206,7 +208,7 @@ def locking(runner, quick, info):
     tube(runner, quick)
     bending(runner, quick)
     _, notes = cook(runner, quick)
-    return ["## Locking: the thick-walled tube and Cook's membrane (--scenes locking)", "",
+    return ["## Locking: thick-walled tube, pure bending, Cook's membrane (--scenes locking)", "",
             "Tube (examples/tube): J2 without hardening, G/k = 100, displacement-controlled to "
             "u_a/a = 0.03. collapse = the largest p/k, against the finite-strain radial "
             "reference of the same material (tube_reference.py) and against the small-strain "
