@@ -103,9 +103,10 @@ def plot(out, runs):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     hill_u, hill_p = tube_reference.hill()
     ax.plot(hill_u, hill_p, "k:", label="Hill (small strain, incompressible)")
-    for nu in sorted({nu for _, _, nu, rigidity in runs if rigidity == 100.0}):
+    for nu, style in zip(sorted({nu for _, _, nu, rigidity in runs if rigidity == 100.0}),
+                         ("--", "-.", "-", ":")):
         ref_u, ref_p = reference(nu)
-        ax.plot(ref_u, ref_p, "k-", lw=0.8, label=f"radial reference, nu = {nu}")
+        ax.plot(ref_u, ref_p, "k" + style, lw=0.8, label=f"radial reference, nu = {nu}")
     for label, path, nu, rigidity in runs:
         if rigidity != 100.0:
             continue

@@ -28,7 +28,7 @@ for nu in 0.3 0.45 0.49; do run "ring_10_$nu" nodes 10 "$nu" ring; done &
 run wall_10_0.49 cells 10 0.49 wall
 wait
 /usr/bin/python3 "$here/analyse_tube.py" tube \
-  "ring 10=ring_10_0.3.dat:0.3" "ring 20=ring_20_0.3.dat:0.3" \
-  "ring 10=ring_10_0.45.dat:0.45" "ring 20=ring_20_0.45.dat:0.45" \
-  "ring 10=ring_10_0.49.dat:0.49" "ring 20=ring_20_0.49.dat:0.49" \
-  "wall 10=wall_10_0.49.dat:0.49"
+  "ring 10, nu 0.3=ring_10_0.3.dat:0.3" "ring 20, nu 0.3=ring_20_0.3.dat:0.3" \
+  "ring 10, nu 0.45=ring_10_0.45.dat:0.45" "ring 20, nu 0.45=ring_20_0.45.dat:0.45" \
+  "ring 10, nu 0.49=ring_10_0.49.dat:0.49" "ring 20, nu 0.49=ring_20_0.49.dat:0.49" \
+  "wall 10, nu 0.49=wall_10_0.49.dat:0.49"
