@@ -72,19 +72,16 @@ def tube_rows(runner, runs):
     rows = []
     for run in runs:
         s = measures.summary(runner.path(run.name + ".dat"), run.nu, run.rigidity)
-        plastic = not run.elastic
-        rows.append(dict(cost(run, float("nan")), scene="tube", formulation=run.label,
+        if run.elastic:    # an elastic run has no collapse
+            s.update(collapse=math.nan, collapse_vs_reference=math.nan, collapse_vs_ln=math.nan)
+        rows.append(dict(cost(run, math.nan), scene="tube", formulation=run.label,
                          resolution=f"{run.resolution} across", nu=run.nu,
-                         particles=run.log.get("atoms"),
-                         collapse=s["collapse"] if plastic else float("nan"),
-                         collapse_vs_reference=s["collapse_vs_reference"] if plastic
-                         else float("nan"),
-                         collapse_vs_ln=s["collapse_vs_ln"] if plastic else float("nan"),
-                         expansion=s["expansion"], expansion_vs_reference=s[
-                             "expansion_vs_reference"],
-                         expansion_vs_hill=s["expansion_vs_hill"],
-                         elastic_vs_reference=s["elastic"], energy_balance=s["balance"],
-                         note=failure_note(run)))
+                         particles=run.log.get("atoms"), elastic_vs_reference=s["elastic"],
+                         energy_balance=s["balance"], note=failure_note(run),
+                         **{key: s[key] for key in ("collapse", "collapse_vs_reference",
+                                                    "collapse_vs_ln", "expansion",
+                                                    "expansion_vs_reference",
+                                                    "expansion_vs_hill")}))
     return rows, measures
 
 

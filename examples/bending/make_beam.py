@@ -7,19 +7,13 @@ volumes add up to L H. Types: 1 the body, 2 the left end x = 0, 3 the right end 
 Usage: make_beam.py --across n [--height H] [--length L] [--density rho] OUT
 """
 import argparse
-import importlib.util
 import os
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def load_writer():
-    """write_data of examples/cylinder/make_cylinder.py: one data-file writer for the examples"""
-    path = os.path.join(HERE, "..", "cylinder", "make_cylinder.py")
-    spec = importlib.util.spec_from_file_location("make_cylinder", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.write_data
+# one data-file writer for the examples: examples/cylinder/make_cylinder.py
+sys.path.insert(0, os.path.join(HERE, "..", "cylinder"))
+from make_cylinder import write_data    # noqa: E402
 
 
 def beam(n, height, length):
@@ -43,7 +37,7 @@ def main():
     parser.add_argument("out")
     args = parser.parse_args()
     atoms, h = beam(args.across, args.height, args.length)
-    load_writer()(args.out, atoms, h, args.density,
+    write_data(args.out, atoms, h, args.density,
                   f"CSPH plane-strain beam {args.length} x {args.height} m, h = {h:.6g} m",
                   span=2.0 * args.length)
     print(f"{len(atoms)} particles, h = {h:.6g} m")

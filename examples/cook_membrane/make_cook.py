@@ -10,20 +10,14 @@ edge x = 0, 3 the loaded edge x = 48 mm. Plane strain, unit thickness.
 Usage: make_cook.py --across n [--density rho] OUT
 """
 import argparse
-import importlib.util
 import os
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+# one data-file writer for the examples: examples/cylinder/make_cylinder.py
+sys.path.insert(0, os.path.join(HERE, "..", "cylinder"))
+from make_cylinder import write_data    # noqa: E402
 MM = 1.0e-3
-
-
-def load_writer():
-    """write_data of examples/cylinder/make_cylinder.py: one data-file writer for the examples"""
-    path = os.path.join(HERE, "..", "cylinder", "make_cylinder.py")
-    spec = importlib.util.spec_from_file_location("make_cylinder", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.write_data
 
 
 def membrane(n):
@@ -50,7 +44,7 @@ def main():
     parser.add_argument("out")
     args = parser.parse_args()
     atoms, h = membrane(args.across)
-    load_writer()(args.out, atoms, h, args.density,
+    write_data(args.out, atoms, h, args.density,
                   f"CSPH Cook's membrane: {args.across} columns of {h * 1e3:.4g} mm",
                   span=0.15)
     area = sum(v for _, _, v in atoms)

@@ -10,19 +10,13 @@ Unit thickness (plane strain): each particle has volume dx^2 and mass rho dx^2.
 Usage: make_block.py --resolution n [--width W] [--diameter D] [--start x0] [--style csph|smd] OUT
 """
 import argparse
-import importlib.util
 import os
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def load_writer():
-    """write_data of examples/cylinder/make_cylinder.py: one data-file writer for the examples"""
-    path = os.path.join(HERE, "..", "cylinder", "make_cylinder.py")
-    spec = importlib.util.spec_from_file_location("make_cylinder", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.write_data
+# one data-file writer for the examples: examples/cylinder/make_cylinder.py
+sys.path.insert(0, os.path.join(HERE, "..", "cylinder"))
+from make_cylinder import write_data    # noqa: E402
 
 
 def block(n, width, diameter, start, layers, gap):
@@ -55,7 +49,7 @@ def main():
     atoms, dx = block(args.resolution, args.width, args.diameter, args.start, args.layers,
                       args.gap)
     span = 0.5 * args.width * args.diameter + 2 * dx
-    load_writer()(args.out, atoms, dx, args.density,
+    write_data(args.out, atoms, dx, args.density,
                   f"CSPH flow round a disc: D/dx = {args.resolution}, {args.width} D block",
                   style=args.style, span=span, volume=dx * dx)
     print(f"{len(atoms)} particles, dx = {dx:.6g} m")

@@ -8,20 +8,14 @@ Plane strain, unit thickness; one type. --style smd writes LAMMPS's MACHDYN atom
 Usage: make_tube.py --across n [--inner a] [--outer b] [--density rho] [--style csph|smd] OUT
 """
 import argparse
-import importlib.util
 import math
 import os
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def load_writer():
-    """write_data of examples/cylinder/make_cylinder.py: one data-file writer for the examples"""
-    path = os.path.join(HERE, "..", "cylinder", "make_cylinder.py")
-    spec = importlib.util.spec_from_file_location("make_cylinder", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module.write_data
+# one data-file writer for the examples: examples/cylinder/make_cylinder.py
+sys.path.insert(0, os.path.join(HERE, "..", "cylinder"))
+from make_cylinder import write_data    # noqa: E402
 
 
 def annulus(inner, outer, across, layout="cells"):
@@ -52,7 +46,7 @@ def main():
     parser.add_argument("out")
     args = parser.parse_args()
     atoms, width = annulus(args.inner, args.outer, args.across, args.layout)
-    load_writer()(args.out, atoms, width, args.density,
+    write_data(args.out, atoms, width, args.density,
                   f"CSPH thick-walled tube: a = {args.inner}, b = {args.outer}, "
                   f"{args.across} rings across", style=args.style,
                   span=args.outer * 1.5 + 2 * width)
