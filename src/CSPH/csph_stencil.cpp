@@ -117,13 +117,13 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
   inside.clear();
   double distance = 0.0;
   const bool restricted = client.restricts_partners();
-  const tagint *kept = store->ids(j);
-  const int nkept = store->count(j);
+  const double join = source.rule ? source.rule->join_support(j, client.support(j)) : support;
+  mark_stored_row(j, true);
   for (const int k : candidates) {
     if (tag[k] == tag[j] || !is_member[k]) continue;
+    const bool stored = stored_slot[k] >= 0;
     // the client's restrictions keep new partners out, never drop one the row has
-    if (restricted && !client.bonded(j, k) && !std::binary_search(kept, kept + nkept, tag[k]))
-      continue;
+    if (restricted && !stored && !client.bonded(j, k)) continue;
     // with a metric, partners must also lie within the support in the search positions, so
     // that any candidate list reaching the support finds the same partners; the cheaper test
     // comes first
@@ -137,6 +137,7 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
     // lattice neighbours exactly at the support radius carry no kernel weight but would enter
     // the unweighted moment of the Hessian correction depending on round-off: leave them out
     if (outside(source.metric ? Vec3(active.project(metric * fit)) : fit, distance)) continue;
+    if (!stored && distance >= join) continue;
     if (held_directions && (offset - fit).norm() > 1.0e-8 * support)
       error->one(FLERR,
                  "{}: atoms {} and {} are offset by {} in a held direction: with the "
@@ -144,33 +145,8 @@ void CSPHStencil::gather(int j, const Source &source, const std::string &command
                  command, tag[j], tag[k], (offset - fit).norm());
     inside.push_back({tag[k], k, fit, distance});
   }
-  keep_sorted_inside();
-}
-
-/* ----------------------------------------------------------------------
-   the candidates inside the support into `found`, in ascending ID order;
-   ghost images of one atom share its ID: the one with the lowest index stays.
-   The keys are sorted, not the candidates: a candidate is three times the
-   size of its key
-------------------------------------------------------------------------- */
-
-void CSPHStencil::keep_sorted_inside()
-{
-  order.resize(inside.size());
-  for (size_t c = 0; c < inside.size(); c++) order[c] = {inside[c].id, inside[c].index, int(c)};
-  std::sort(order.begin(), order.end(), [](const SortKey &a, const SortKey &b) {
-    return a.id < b.id || (a.id == b.id && a.index < b.index);
-  });
-  found.index.clear();
-  found.fit.clear();
-  found.distance.clear();
-  for (size_t c = 0; c < order.size(); c++) {
-    if (c > 0 && order[c].id == order[c - 1].id) continue;
-    const Candidate &chosen = inside[order[c].at];
-    found.index.push_back(chosen.index);
-    found.fit.push_back(chosen.fit);
-    found.distance.push_back(chosen.distance);
-  }
+  keep_sorted_inside(j);
+  mark_stored_row(j, false);
 }
 
 /* ----------------------------------------------------------------------
@@ -183,6 +159,7 @@ int CSPHStencil::build(const Source &source, const std::string &command)
 {
   is_member.resize(atom->nlocal + atom->nghost);
   for (size_t i = 0; i < is_member.size(); i++) is_member[i] = client.member(int(i));
+  stored_slot.assign(is_member.size(), -1);
   std::vector<std::array<double, 3>> points;
   const std::unique_ptr<CSPH::CellList> cells = source.list ? nullptr : bin_search(source, points);
   double worst = 1.0;
@@ -202,7 +179,6 @@ int CSPHStencil::build(const Source &source, const std::string &command)
       cells->near(points[j], candidates);
     }
     gather(j, source, command);
-    store->reserve(int(found.index.size()));
     bool stored = true;
     const double rcond = store_row(j, source, command, source.only != nullptr, stored);
     if (!stored) {
@@ -332,6 +308,7 @@ void CSPHStencil::check_condition(int j, double rcond, int n, const std::string 
 
 double *CSPHStencil::start_row(int j, int n, const int *partners)
 {
+  store->reserve(n);
   id_scratch.resize(n);
   for (int k = 0; k < n; k++) id_scratch[k] = atom->tag[partners[k]];
   return store->set_partners(j, n, id_scratch.data());

@@ -100,6 +100,9 @@ class CSPHRowRule {
  public:
   virtual ~CSPHRowRule() noexcept(false) = default;
   virtual double support(int /*j*/, double type_support) const { return type_support; }
+  // the support within which an atom that the stored row of j lacks may join it (the partners
+  // it has stay within support()); by default the same
+  virtual double join_support(int j, double type_support) const { return support(j, type_support); }
   // whether fit() writes the rows instead of the kernel fit
   virtual bool fits_rows() const { return false; }
   // writes the row of owned atom j (CSPHStencil::start_row) and returns the reciprocal
@@ -147,7 +150,8 @@ class CSPHStencil : protected Pointers {
   // for a CSPHRowRule that fits rows: the row of weights to fill for owned atom j with these
   // partners, and its hourglass weights and moment from the scalar weights of its fit with the
   // coefficient c of csph_hourglass.h (returned) or a given one; below RCOND_MIN a fit is an
-  // error, below RCOND_WARN it is counted as ill-conditioned
+  // error, below RCOND_WARN it is counted as ill-conditioned. start_row makes room for n
+  // partners per atom, which may move the store: pointers into it taken before are stale
   double *start_row(int j, int n, const int *partners);
   double write_hourglass(int j, double *row, double volume, const CSPH::Mat3 &moment, int n,
                          const double *scalar_weights);
@@ -185,7 +189,12 @@ class CSPHStencil : protected Pointers {
     int index, at;    // the atom, and its candidate in `inside`
   };
   std::vector<SortKey> order;
-  void keep_sorted_inside();
+  // per owned and ghost atom: the position of its ID in the stored row of the atom being
+  // built, -1 if none; per position: the candidate in `inside` that is that partner, -1 if none
+  std::vector<int> stored_slot, placed;
+  void mark_stored_row(int j, bool mark);
+  void keep_sorted_inside(int j);
+  void keep_found(const Candidate &);
   std::vector<int> candidates;
   std::vector<char> is_member;    // client.member of owned and ghost atoms, during a build
   struct Found {                  // the partners of the atom being built

@@ -115,13 +115,15 @@ void FixCSPHPartners::update_exchange_size()
 }
 
 /* ----------------------------------------------------------------------
-   make room for n partners per atom; existing lists are kept
+   make room for n partners per atom; existing lists are kept. Each growth
+   copies the whole store: the rows of an updated Lagrangian grow a partner
+   at a time, so a store of built rows grows by an eighth at once
 ------------------------------------------------------------------------- */
 
 void FixCSPHPartners::reserve(int n)
 {
   if (n <= maxpartner) return;
-  reallocate(atom->nmax, n);
+  reallocate(atom->nmax, built ? std::max(n, maxpartner + maxpartner / 8) : n);
 }
 
 /* ---------------------------------------------------------------------- */

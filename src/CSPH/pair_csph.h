@@ -66,6 +66,8 @@ class PairCSPH : public Pair {
   class CSPHStencil &stencil() { return *partners; }
   class FixCSPHPartners &store() { return *fix_partners; }
   double hourglass_coefficient() const { return hourglass; }
+  // hourglass/yield: the penalty's stress limit over the yield stress, 0: unlimited
+  double hourglass_yield_ratio() const { return hourglass_yield; }
   // atom i belongs to the body of this style: its type has CSPH coefficients
   bool member(int i) const;
   // what pair_style csph/contact asks of the stencils built after it: per pair of types

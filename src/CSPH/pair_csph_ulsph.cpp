@@ -106,6 +106,7 @@ void PairCSPHULSPH::settings(int narg, char **arg)
   choose_form(name);
   PairCSPH::settings(narg, arg);
   form->schedule(update_every);
+  form->finish_settings();
   // eta is the alternative to the hourglass energy
   if (form->eta() > 0.0 && !given("hourglass")) hourglass = 0.0;
 }
@@ -149,6 +150,11 @@ std::string PairCSPHULSPH::setting_keywords() const
 double PairCSPHULSPH::default_hourglass_yield() const
 {
   return form->default_hourglass_yield();
+}
+
+double PairCSPHULSPH::continuum_spacing(int j) const
+{
+  return form->spacing_follows_deformation() ? PairCSPH::continuum_spacing(j) : 0.0;
 }
 
 std::string PairCSPHULSPH::settings_text() const

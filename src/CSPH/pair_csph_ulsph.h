@@ -63,8 +63,9 @@ class PairCSPHULSPH : public PairCSPH {
   double default_hourglass_yield() const override;
   struct CSPHLayout layout() const override;
   double stiffest_modulus(int) const override;
-  // a rebuilt stencil has no fixed reference spacing: the shortest partner distance decides
-  double continuum_spacing(int) const override { return 0.0; }
+  // the form's, if its stencils follow F (CSPHULForm::spacing_follows_deformation), else 0: the
+  // shortest partner distance decides
+  double continuum_spacing(int) const override;
   void begin_reference() override;
   class CSPHRowRule *row_rule() override;
 

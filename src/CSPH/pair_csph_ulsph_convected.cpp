@@ -64,6 +64,25 @@ bool CSPHULConvected::parse(const std::string &key, const std::string &value, in
   return true;
 }
 
+/* ----------------------------------------------------------------------
+   the yield limit of the hourglass energy already frees a flowing particle
+   from its hourglass energy, so it replaces the plastic memory: forgetting
+   the residuals of a limited energy, where they are large, injects energy
+   (Taylor bar at 0.81 mm: the energy grows 7-fold)
+------------------------------------------------------------------------- */
+
+void CSPHULConvected::finish_settings()
+{
+  if (pair.hourglass_yield_ratio() == 0.0) return;
+  if (pair.given("memory") && memory > 0.0)
+    error->all(FLERR,
+               "{}: memory {} with hourglass/yield {}: the yield limit replaces the plastic "
+               "memory, and the two together inject energy; use memory none (the default "
+               "with hourglass/yield) or hourglass/yield none",
+               pair.command(), memory, pair.hourglass_yield_ratio());
+  memory = 0.0;
+}
+
 std::string CSPHULConvected::settings_text() const
 {
   return fmt::format("reweight {} memory {}", reweight,
@@ -319,13 +338,15 @@ double CSPHULConvected::write_row(int j, const Mat3 &stretch, bool required, boo
   if (!required && !accepted) return 0.0;
   CSPHStencil &stencil = pair.stencil();
   const CSPHLayout &rows = stencil.layout();
-  double *values = stencil.values(j);
-  double &coefficient = values[rows.form_state() + 19];
+  double coefficient = stencil.values(j)[rows.form_state() + 19];
   if (renew && rows.hourglass) coefficient = renewed_coefficient(j, fit);
   Mat3 absorbed_all = absorbed;
   const double released = forget(j, coefficient, fit, absorbed_all);
   stencil.check_condition(j, fit.rcond, n, pair.command());
+  // start_row may move the store: the values of j are taken after it
   double *row = stencil.start_row(j, n, partners_scratch.data());
+  double *values = stencil.values(j);
+  values[rows.form_state() + 19] = coefficient;
   const int capacity = stencil.capacity(), at = rows.form_weights();
   for (int k = 0; k < n; k++) {
     for (int d = 0; d < 3; d++) {

@@ -34,6 +34,7 @@ class CSPHULConvected : public CSPHULForm {
   const char *name() const override { return "convected"; }
   bool parse(const std::string &, const std::string &, int) override;
   static std::vector<std::string> keyword_list() { return {"reweight", "memory"}; }
+  void finish_settings() override;
   std::string settings_text() const override;
   void declare(CSPHLayout &) const override;
   void begin_reference() override;
@@ -43,6 +44,7 @@ class CSPHULConvected : public CSPHULForm {
   void plastic_gradient(int i, double *F) const override;
   void forward_deformation() override;
   bool renews_weights() const override { return true; }
+  bool spacing_follows_deformation() const override { return true; }
   void write_settings(FILE *) const override;
   void read_settings(FILE *) override;
   double memory_usage() const override;
@@ -51,6 +53,9 @@ class CSPHULConvected : public CSPHULForm {
   // fit in the initial configuration, keeps its offsets and weights as rest offsets and weights
   bool fits_rows() const override { return rebuilding; }
   double support(int j, double type_support) const override;
+  // a partner joins only within the support, one that the row has stays up to LEAVE_MARGIN
+  // beyond it
+  double join_support(int, double type_support) const override { return type_support; }
   double fit(int j, const CSPHFound &, bool keep_poor, bool &stored) override;
   void extra_weights(int j, const CSPHBuiltRow &, double *row) override;
 

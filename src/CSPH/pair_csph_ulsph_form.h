@@ -40,13 +40,19 @@ class CSPHULForm : protected Pointers, public CSPHRowRule {
   virtual const char *name() const = 0;
   // a keyword of this form: true if it is one (and valid), false if not its own
   virtual bool parse(const std::string &key, const std::string &value, int iarg);
-  // after all keywords: the combinations this form rejects
+  // after all keywords of the pair_style command: defaults that depend on other keywords
+  virtual void finish_settings() {}
+  // when a run starts: the combinations this form rejects
   virtual void check() const {}
   // the form's keywords and values as a pair_style line gives them
   virtual std::string settings_text() const { return ""; }
   virtual double default_hourglass_yield() const { return 0.0; }
   // the stabilisation parameter that raises the fastest wave (fix csph/dt)
   virtual double eta() const { return 0.0; }
+  // whether a plastic particle's stencil is as far across as its F says (fix csph/dt takes
+  // the larger of that and its shortest partner distance): true where the rows are refitted in
+  // the current positions that F carries them to, not where they keep an old reference
+  virtual bool spacing_follows_deformation() const { return false; }
   virtual void declare(CSPHLayout &) const {}
   // the steps between regular updates (pair_style keyword update), 0: none
   void schedule(int every) { update_every = every; }

@@ -78,7 +78,8 @@ TEST_F(CSPHErrors, OneCSPHSubStyleOfHybrid)
     expect_error("run 0", "pair_style hybrid supports one csph sub-style, found several");
 }
 
-// a keyword of another form of csph/ulsph is an error of the pair_style command;
+// a keyword of another form of csph/ulsph is an error of the pair_style command, as is the
+// plastic memory of the convected form with the yield limit of the hourglass energy;
 // the two stabilisations of the incremental form exclude each other when a run
 // starts
 TEST_F(CSPHErrors, UpdatedLagrangianForms)
@@ -94,7 +95,11 @@ TEST_F(CSPHErrors, UpdatedLagrangianForms)
         {"csph/ulsph gradient convected eta 0.3", "eta belongs to gradient incremental, not convected"},
         {"csph/ulsph distortion 0.3", "distortion belongs to gradient direct, not convected"},
         {"csph/ulsph gradient direct memory 0.1",
-         "memory belongs to gradient convected, not direct"}};
+         "memory belongs to gradient convected, not direct"},
+        {"csph/ulsph hourglass/yield 0.03 memory 0.05",
+         "memory 0.05 with hourglass/yield 0.03: the yield limit replaces the plastic memory"},
+        {"csph/ulsph memory 0.1 hourglass/yield 0.5",
+         "memory 0.1 with hourglass/yield 0.5: the yield limit replaces the plastic memory"}};
     for (const auto &[style, message] : at_once)
         expect_error("pair_style " + style, message);
     const std::vector<std::pair<std::string, std::string>> at_run = {

@@ -489,3 +489,42 @@ TEST_F(ULSPH, SubStyleOfHybridMovesAsThePlainStyle)
         EXPECT_LT(worst, 1.0e-10);
     }
 }
+
+// fix csph/dt on a plastic body of the convected form: as for csph/tlsph, the spacing of a
+// stencil is the larger of the shortest partner distance and V0^(1/3) lambda_min(F), with
+// F = f F_r, also after a rebuild has moved the compression into F_r; so a pair that comes
+// closer than F says does not shorten the step. The direct form keeps the shortest distance.
+TEST_F(ULSPH, PlasticTimeStepFollowsTheConvectedCompression)
+{
+    const double speed = std::sqrt((1.0e6 + 4.0 / 3.0 * 1.0e5) / 1000.0);
+    const auto steps   = [&](const std::string &style) {
+        command("clear");
+        make_block(5, 5, 5, 0.0);
+        commands({"pair_style " + style,
+                    "pair_coeff * * j2 mu 1.0e5 kappa 1.0e6 yield 1.0e9 hardening 0.0 support 2.0",
+                    "fix dt all csph/dt 0.3", "run 0 post no"});
+        Mat3 A  = Mat3::Identity();
+        A(2, 2) = 0.8;
+        set_positions([&](const Vec3 &X) -> Vec3 {
+            return A * X;
+        });
+        const double before = counter("rebuilt_rows");
+        step();
+        EXPECT_EQ(counter("rebuilt_rows") - before, nlocal()) << style;
+        const double affine = lmp->update->dt;
+        // the centre atom halfway to its lower neighbour
+        int centre = -1;
+        for (int i = 0; i < nlocal(); i++)
+            if ((reference(i) - Vec3(2.0, 2.0, 2.0)).norm() < 1.0e-12) centre = i;
+        EXPECT_GE(centre, 0);
+        lmp->atom->x[centre][2] -= 0.4;
+        command("run 0 post no");
+        return std::make_pair(affine, lmp->update->dt);
+    };
+    const auto convected = steps("csph/ulsph update 1");
+    const auto direct    = steps("csph/ulsph update 1 gradient direct distortion 0");
+    EXPECT_NEAR(convected.first, 0.3 * 0.8 / speed, 1.0e-12 / speed);
+    EXPECT_GT(convected.second, 0.3 * 0.6 / speed);
+    EXPECT_LE(convected.second, 0.3 * 0.8 / speed * (1.0 + 1.0e-12));
+    EXPECT_NEAR(direct.second, 0.3 * 0.4 / speed, 1.0e-12 / speed);
+}
