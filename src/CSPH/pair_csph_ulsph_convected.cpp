@@ -259,10 +259,6 @@ bool CSPHULConvected::convect_row(int j, const CSPHFound &found, Mat3 &stretch)
     const tagint id = atom->tag[found.index[k]];
     while (o < old.ids.size() && old.ids[o] < id) o++;
     const bool stays = o < old.ids.size() && old.ids[o] == id;
-    // the search reaches LEAVE_MARGIN beyond the support: a partner stays until it is that far
-    // out, one joins only within the support, so that one at its edge does not come and go
-    // with every small oscillation
-    if (!stays && found.distances[k] >= support) continue;
     partners_scratch.push_back(found.index[k]);
     offsets.push_back(found.fit_offsets[k]);
     rest.push_back(stays ? old.rest[o] : found.fit_offsets[k]);

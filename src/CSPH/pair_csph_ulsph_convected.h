@@ -54,7 +54,8 @@ class CSPHULConvected : public CSPHULForm {
   bool fits_rows() const override { return rebuilding; }
   double support(int j, double type_support) const override;
   // a partner joins only within the support, one that the row has stays up to LEAVE_MARGIN
-  // beyond it
+  // beyond it (the search reaches that far), so that one at its edge does not come and go
+  // with every small oscillation; the stencil's gather drops the others
   double join_support(int, double type_support) const override { return type_support; }
   double fit(int j, const CSPHFound &, bool keep_poor, bool &stored) override;
   void extra_weights(int j, const CSPHBuiltRow &, double *row) override;
