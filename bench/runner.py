@@ -24,6 +24,7 @@ class Run:
     series_file: str = None
     header: list = None       # its column names (fix ave/time: TimeStep v_t ...)
     rss_kb: int = 0
+    prefix: list = field(default_factory=list)    # before lmp on 1 rank (valgrind)
 
     def column(self, name):
         """the named column of the time series (fix ave/time names: v_t, c_mode_ave, ...);
@@ -145,7 +146,7 @@ class Runner:
         command = ["/usr/bin/time", "-f", "%M", "-o", rss]
         if run.ranks > 1:
             command += ["mpirun", "-np", str(run.ranks), "--oversubscribe", "--bind-to", "none"]
-        command += [self.lmp, "-log", log, "-screen", "none", "-nocite", *run.args]
+        command += [*run.prefix, self.lmp, "-log", log, "-screen", "none", "-nocite", *run.args]
         started = time.time()
         if self.reuse and self.finished(log):
             run.rc = 0 if read_log(log)["error"] is None else 1

@@ -4,10 +4,13 @@ ratios the performance targets name, the speed-ups on 2 ranks and 2 OpenMP threa
 See doc/benchmarks.md for what the numbers mean."""
 import math
 import os
+import shutil
 
+from instructions import counted, per_particle_step
 from report import cost, write_table
 from runner import failure_note
 from scenes_common import ETA_3D, PERFORMANCE_FORMS, COLUMNS, cylinder_run
+from scenes_flow import flow_run
 from scenes_taylor import taylor_run
 
 # the plastic cost and its scaling: the Taylor bar at 0.54 mm (6540 particles) for its first
@@ -16,6 +19,16 @@ from scenes_taylor import taylor_run
 TAYLOR_SPACING, TAYLOR_TIME, TAYLOR_SAMPLE = 0.00054, 1.0e-5, 200
 # the ranks' boundaries follow the pair time along the bar (in.taylor_bar -var balance)
 TAYLOR_BALANCE = 100
+# the time step of the plastic scene (issue 28, goal 3): the whole impact at 0.81 mm (818
+# particles) with the default, yield-limited hourglass energy and with the quadratic one
+STEP_SPACING = 0.00081
+# the updated Lagrangian where it is needed: the flow round at D/dx = 10 (10000 particles) for
+# its first 0.02 D of travel, with its default pair style, against TL (which fails later)
+FLOW_RESOLUTION, FLOW_TRAVEL, FLOW_UL = 10, "0.02", "csph/ulsph update 20"
+# instructions per particle-step (callgrind): the cylinder at h = 0.081 (1845 particles)
+# between 40 and 100 steps, the Taylor bar at 0.81 mm between 0.3 and 0.6 us
+COUNT_SPACING, COUNT_STEPS, COUNTED_FORMS = 0.081, (40, 100), ("TL0", "TL", "UL20")
+COUNT_TAYLOR_TIMES = (3.0e-7, 6.0e-7)
 
 
 def performance(runner, quick, info):
@@ -25,14 +38,21 @@ def performance(runner, quick, info):
     is run three times and the fastest run kept"""
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 600
+    repeats = 1 if quick else 3
     runs, parallel = performance_runs(runner, big, small, steps)
     plastic, plastic_parallel = taylor_cost_runs(runner)
-    runner.execute(runs + plastic, jobs=1)
-    by = fastest(runs + plastic)
+    flow, flow_parallel = flow_cost_runs(runner, repeats, "0.004" if quick else FLOW_TRAVEL)
+    stepping = time_step_runs(runner, repeats)
+    runner.execute(runs + plastic + flow + stepping, jobs=1)
+    # instruction counts do not depend on what else runs
+    counts = instruction_runs(runner) if shutil.which("valgrind") and not quick else []
+    runner.execute([run for _, short, long in counts for run in (short, long)])
+    by = fastest(runs + plastic + flow + stepping)
     write_performance_table(runner, by)
     targets = performance_targets(by, big, small, parallel) + \
-        plastic_targets(by, plastic_parallel)
-    lines = performance_lines(by, big, small, steps, targets)
+        plastic_targets(by, plastic_parallel) + flow_targets(by, flow_parallel) + \
+        [time_step_target(by)]
+    lines = performance_lines(by, big, small, steps, targets) + instruction_lines(counts)
     for name, value, goal, ok in targets:
         print(f"TARGET {name}: {value:.3g} (goal {goal}) {'met' if ok else 'NOT met'}",
               flush=True)
@@ -79,11 +99,8 @@ def taylor_cost_runs(runner):
     runs, parallel = [], []
     for repeat in (1, 2, 3):
         def case(label, material="taylor_copper", extra=()):
-            run = taylor_run(runner, f"{label} perf{repeat}", TAYLOR_SPACING, "csph/tlsph")
-            run.label, run.resolution = label, TAYLOR_SPACING
-            run.args += ["-var", "material", material, "-var", "tend", repr(TAYLOR_TIME),
-                         "-var", "sample", str(TAYLOR_SAMPLE), *extra]
-            return run
+            return taylor_case(runner, f"{label} perf{repeat}", label, TAYLOR_SPACING, material,
+                               TAYLOR_TIME, extra)
         elastic = case("Taylor elastic", material="taylor_copper_elastic")
         one = case("Taylor J2")
         two = case("Taylor J2 np2", extra=("-var", "balance", str(TAYLOR_BALANCE)))
@@ -94,13 +111,122 @@ def taylor_cost_runs(runner):
     return runs, parallel
 
 
+def taylor_case(runner, name, label, spacing, material, tend, extra=()):
+    """the Taylor bar with csph/tlsph and a material of examples/taylor_bar to time tend"""
+    run = taylor_run(runner, name, spacing, "csph/tlsph")
+    run.label, run.resolution = label, spacing
+    run.args += ["-var", "material", material, "-var", "tend", repr(tend),
+                 "-var", "sample", str(TAYLOR_SAMPLE), *extra]
+    return run
+
+
+def flow_cost_runs(runner, repeats, travel):
+    """the flow round's first `travel` D: TL and the UL on 1 rank, the UL on 2 ranks and on 2
+    OpenMP threads, interleaved; returns the runs and the back-to-back triples of the UL"""
+    runs, parallel = [], []
+    for repeat in range(repeats):
+        def case(label, pair, extra=()):
+            run = flow_run(runner, f"{label} perf{repeat}", FLOW_RESOLUTION, pair)
+            run.label = label
+            run.args += ["-var", "travel", travel, "-var", "sample", "1000", *extra]
+            return run
+        total = case("flow TL", "csph/tlsph")
+        one = case("flow UL20", FLOW_UL)
+        two = case("flow UL20 np2", FLOW_UL)
+        two.ranks = 2
+        threads = case("flow UL20 omp2", FLOW_UL, extra=("-sf", "omp", "-pk", "omp", "2"))
+        runs += [total, one, two, threads]
+        parallel.append((one, two, threads))
+    return runs, parallel
+
+
+def time_step_runs(runner, repeats):
+    """the whole Taylor impact at 0.81 mm with the default and with the quadratic energy"""
+    runs = []
+    for repeat in range(repeats):
+        for label, pair in (("Taylor default energy", "csph/tlsph"),
+                            ("Taylor quadratic energy", "csph/tlsph hourglass/yield none")):
+            run = taylor_run(runner, f"{label} step{repeat}", STEP_SPACING, pair)
+            run.label, run.resolution = label, STEP_SPACING
+            run.args += ["-var", "sample", str(TAYLOR_SAMPLE)]
+            runs.append(run)
+    return runs
+
+
+def instruction_runs(runner):
+    """(label, short run, long run) of each case whose instructions are counted"""
+    forms = dict(PERFORMANCE_FORMS)
+    cases = []
+    for label in COUNTED_FORMS:
+        cases.append((label, *[cylinder_run(runner, label, COUNT_SPACING, 1.88, 0,
+                                            pair=forms[label], tag=f"_count{steps}",
+                                            steps=steps) for steps in COUNT_STEPS]))
+    cases.append(("MACHDYN hg10", *[cylinder_run(runner, "MACHDYN hg10", COUNT_SPACING, 1.88, 0,
+                                                 hg=10.0, tag=f"_count{steps}", steps=steps)
+                                    for steps in COUNT_STEPS]))
+    for _, short, long in cases:
+        short.args += ["-var", "sample", "100"]
+        long.args += ["-var", "sample", "100"]
+    for label, material in (("Taylor elastic", "taylor_copper_elastic"),
+                            ("Taylor J2", "taylor_copper")):
+        cases.append((label, *[taylor_case(runner, f"{label} count{i}", label, STEP_SPACING,
+                                           material, tend)
+                               for i, tend in enumerate(COUNT_TAYLOR_TIMES)]))
+    for _, short, long in cases:
+        counted(runner, short)
+        counted(runner, long)
+    return cases
+
+
+def instruction_lines(cases):
+    """the table of instructions per particle-step"""
+    if not cases:
+        return ["", "Instructions per particle-step: not counted (--quick, or valgrind not "
+                "found)."]
+    lines = ["", f"Instructions per particle-step (valgrind's callgrind; the cylinder at h = "
+             f"{COUNT_SPACING} between {COUNT_STEPS[0]} and {COUNT_STEPS[1]} steps, the Taylor "
+             f"bar at {STEP_SPACING * 1e3:g} mm between {COUNT_TAYLOR_TIMES[0] * 1e6:g} and "
+             f"{COUNT_TAYLOR_TIMES[1] * 1e6:g} us):", "",
+             "| case | instructions per particle-step |", "|---|---:|"]
+    lines += [f"| {label} | {per_particle_step(short, long):.0f} |"
+              for label, short, long in cases]
+    return lines
+
+
+def speedups(parallel):
+    """the best speed-ups of 2 ranks and of 2 threads over the back-to-back triples (wall
+    times, as LAMMPS counts threads as procs)"""
+    return (max(loop(one) / loop(two) for one, two, _ in parallel),
+            max(loop(one) / loop(threads) for one, _, threads in parallel))
+
+
+def flow_targets(by, parallel):
+    """(name, measured, goal, met): the UL's cost against TL's on the flow round, and its
+    speed-ups"""
+    ratio = per_step(by, "flow UL20", FLOW_RESOLUTION) / per_step(by, "flow TL", FLOW_RESOLUTION)
+    speedup, threaded = speedups(parallel)
+    return [("flow round: csph/ulsph update 20 / TL per particle-step (D/dx = 10)", ratio,
+             "<= 1.3", ratio <= 1.3),
+            ("2 ranks / 1 rank speed-up (flow round, UL)", speedup, ">= 1.8", speedup >= 1.8),
+            ("2 OpenMP threads / 1 thread speed-up (flow round, UL)", threaded, ">= 1.8",
+             threaded >= 1.8)]
+
+
+def time_step_target(by):
+    """(name, measured, goal, met): the wall time of the Taylor impact with the default energy
+    over that with the quadratic one"""
+    ratio = loop(by[("Taylor default energy", STEP_SPACING, 1)]) / \
+        loop(by[("Taylor quadratic energy", STEP_SPACING, 1)])
+    return (f"Taylor bar {STEP_SPACING * 1e3:g} mm to 80 us, default / quadratic hourglass "
+            f"energy, wall time", ratio, "<= 2", ratio <= 2.0)
+
+
 def plastic_targets(by, parallel):
     """(name, measured, goal, met) of the plastic scene's targets: J2 against the elastic
     response per particle-step, and the speed-ups of 2 ranks and 2 threads"""
     elastic = per_step(by, "Taylor elastic", TAYLOR_SPACING)
     j2 = per_step(by, "Taylor J2", TAYLOR_SPACING)
-    speedup = max(loop(one) / loop(two) for one, two, _ in parallel)
-    threaded = max(loop(one) / loop(threads) for one, _, threads in parallel)
+    speedup, threaded = speedups(parallel)
     return [("J2 / elastic TL (Taylor bar)", j2 / elastic, "<= 1.5", j2 / elastic <= 1.5),
             ("2 ranks / 1 rank speed-up (Taylor bar, J2, balanced)", speedup, ">= 1.8",
              speedup >= 1.8),
@@ -130,7 +256,8 @@ def write_performance_table(runner, by):
         if run.ranks > 1:
             continue
         row = dict(cost(run, math.nan), scene="performance", formulation=run.label,
-                   resolution=f"h={run.resolution:g}", particles=run.log.get("atoms"),
+                   resolution=(f"D/dx={run.resolution:g}" if run.label.startswith("flow")
+                               else f"h={run.resolution:g}"), particles=run.log.get("atoms"),
                    note=failure_note(run))
         rows.append(row)
     for row in rows:
@@ -157,9 +284,7 @@ def performance_targets(by, big, small, parallel):
     """(name, measured, goal, met) of each performance target"""
     tl, machdyn = per_step(by, "TL", big), per_step(by, "MACHDYN hg10", big)
     plain = per_step(by, "TL0", big)
-    # the best of the back-to-back triples; wall times, as LAMMPS counts threads as procs
-    speedup = max(loop(one) / loop(two) for one, two, _ in parallel)
-    threaded = max(loop(one) / loop(threads) for one, _, threads in parallel)
+    speedup, threaded = speedups(parallel)
     memory = {label: marginal_memory(by, label, big, small) for label, _ in PERFORMANCE_FORMS}
     heaviest = max(memory, key=memory.get)
     machdyn_memory = marginal_memory(by, "MACHDYN hg10", big, small)
@@ -171,6 +296,7 @@ def performance_targets(by, big, small, parallel):
               ("PUL3 / TL", "PUL3", "<= 2", 2.0), ("PUL20 / TL", "PUL20", "<= 1.3", 1.3)]
     return [
         ("TL µs per particle-step", tl, "<= 0.2", tl <= 0.2),
+        ("TL µs per particle-step (issue 28, goal 1)", tl, "<= 0.1", tl <= 0.1),
         ("TL (hourglass control) / TL0", tl / plain, "<= 1.3", tl / plain <= 1.3),
         ("TL / MACHDYN hg10", tl / machdyn, "<= 1/3", tl / machdyn <= 1.0 / 3.0),
     ] + [(name, per_step(by, label, big) / tl, goal, per_step(by, label, big) / tl <= bound)
@@ -200,14 +326,20 @@ def performance_lines(by, big, small, steps, targets):
              f"(examples/taylor_bar, {TAYLOR_SPACING * 1e3:g} mm) for its first "
              f"{TAYLOR_TIME * 1e6:g} us, J2 copper against its elastic response "
              f"(taylor_copper_elastic), 1 rank; 2 ranks with -var balance {TAYLOR_BALANCE}, and "
-             f"2 threads.", "",
+             f"2 threads; the whole impact (80 us) at {STEP_SPACING * 1e3:g} mm with the default "
+             f"and the quadratic hourglass energy (hourglass/yield none), wall time. The flow "
+             f"round (examples/flow_round, D/dx = {FLOW_RESOLUTION}) for its first "
+             f"{FLOW_TRAVEL} D of travel (0.004 D with --quick): csph/tlsph, and `{FLOW_UL}` "
+             f"on 1 and 2 ranks and 2 threads.", "",
              "| target | measured | goal | met |", "|---|---:|---|---|"]
     lines += [f"| {name} | {value:.3g} | {goal} | {'yes' if ok else 'NO'} |"
               for name, value, goal, ok in targets]
     lines += ["", "| formulation | µs/particle-step | pair µs/particle-step | peak RSS MB | "
               "bytes/particle (marginal) |", "|---|---:|---:|---:|---:|"]
     for label, h in [(f[0], big) for f in PERFORMANCE_FORMS] + [("MACHDYN hg10", big)] + \
-            [("Taylor elastic", TAYLOR_SPACING), ("Taylor J2", TAYLOR_SPACING)]:
+            [("Taylor elastic", TAYLOR_SPACING), ("Taylor J2", TAYLOR_SPACING),
+             ("Taylor default energy", STEP_SPACING), ("Taylor quadratic energy", STEP_SPACING),
+             ("flow TL", FLOW_RESOLUTION), ("flow UL20", FLOW_RESOLUTION)]:
         run = by[(label, h, 1)]
         c = cost(run, math.nan)
         lines.append(f"| {label} | {c['us_per_particle_step']:.3f} | "

@@ -8,7 +8,8 @@ if [ "$(id -u)" -ne 0 ]; then as_root=(sudo); fi
 
 packages=(build-essential cmake ninja-build ccache git pkg-config dpkg-dev xz-utils
           libopenmpi-dev openmpi-bin libeigen3-dev libfftw3-dev libyaml-dev
-          libgtest-dev googletest python3-numpy python3-matplotlib python3-yaml)
+          libgtest-dev googletest python3-numpy python3-matplotlib python3-yaml
+          valgrind)    # valgrind: the instruction counts of the performance benchmark
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||

@@ -21,20 +21,24 @@ namespace {
 const char *USAGE =
     "usage: csph_dispersion [--lattice NAME[,NAME...]|all] [--kernel cubic|wendland]\n"
     "         [--support R] [--nu NU] [--hourglass ALPHA[,ALPHA...]] [--eta ETA] [--hscale S]\n"
-    "         [--stretch S | --rotate DEGREES] [--grid N] [--csv DIR]\n"
+    "         [--stretch S | --flow S] [--rotate DEGREES] [--grid N] [--csv DIR]\n"
     "Lattices: line, square, hexagonal, cubic, fcc (default: all).\n"
     "Prints, per lattice: for TL without hourglass energy (also the standard UL at an\n"
     "update), TL with it (one row per alpha) and the paper's eta form (--eta 0: none), the\n"
     "largest frequency, the weakest mode away from k = 0, the critical Courant number of fix\n"
     "csph/dt's rule and the resolution for 1 % phase error. Frequencies in units of\n"
-    "c_P / spacing. --csv writes omega(k) along the zone's path (plot_dispersion.py).\n";
+    "c_P / spacing. --stretch S: about the uniform stretch S of the elastic material; --flow S:\n"
+    "about a J2 solid of its elastic moduli that has flowed plastically to the isochoric\n"
+    "compression S along x (elastic strain zero, the unloading tangent), where fix csph/dt\n"
+    "takes the plastic rule's spacing (2-D and 3-D lattices). --csv writes omega(k) along the\n"
+    "zone's path (plot_dispersion.py).\n";
 
 struct Options {
   std::vector<std::string> lattices{"line", "square", "hexagonal", "cubic", "fcc"};
   KernelType kernel = KernelType::CUBIC_SPLINE;
   double support = 2.0, nu = 0.4, eta = 1.0, hscale = 1.0;
   std::vector<double> hourglass{0.25};
-  double stretch = 1.0, rotate = 0.0;
+  double stretch = 1.0, flow = 1.0, rotate = 0.0;
   int grid = 0;
   std::string csv;
 };
@@ -86,7 +90,8 @@ Options parse(int argc, char **argv)
     } else {
       const std::map<std::string, double *> numbers{
           {"--support", &opt.support}, {"--nu", &opt.nu},           {"--eta", &opt.eta},
-          {"--hscale", &opt.hscale},   {"--stretch", &opt.stretch}, {"--rotate", &opt.rotate}};
+          {"--hscale", &opt.hscale},   {"--stretch", &opt.stretch}, {"--rotate", &opt.rotate},
+          {"--flow", &opt.flow}};
       const auto found = numbers.find(key);
       if (found == numbers.end()) fail("unknown option " + key);
       *found->second = key == "--rotate" ? std::strtod(value, nullptr)
@@ -103,6 +108,11 @@ Options parse(int argc, char **argv)
   if (!(opt.nu >= 0.0 && opt.nu < 0.5)) fail("--nu must lie in [0, 0.5)");
   if (!(opt.support > 1.0)) fail("--support must exceed one spacing");
   if (!(opt.stretch > 0.0)) fail("--stretch must be positive");
+  if (!(opt.flow > 0.0)) fail("--flow must be positive");
+  if (opt.flow != 1.0 && opt.stretch != 1.0) fail("--stretch and --flow exclude each other");
+  for (const std::string &name : opt.lattices)
+    if (opt.flow != 1.0 && lattice_by_name(name).dim == 1)
+      fail("--flow needs 2-d or 3-d lattices (--lattice), not " + name);
   return opt;
 }
 
@@ -127,8 +137,8 @@ Material unit_material(int dim, double nu)
 
 Mat3 state(const Options &opt, int dim)
 {
-  Mat3 F0 = Mat3::Identity();
-  for (int d = 0; d < dim; d++) F0(d, d) = opt.stretch;
+  Mat3 F0 = isochoric_compression(opt.flow, dim);
+  for (int d = 0; d < dim; d++) F0(d, d) *= opt.stretch;
   if (opt.rotate != 0.0 && dim >= 2) {
     const double a = opt.rotate * M_PI / 180.0;
     Mat3 R = Mat3::Identity();
@@ -176,8 +186,21 @@ Analysis analysis(const Options &opt, const Lattice &lat, const Form &form)
   a.setup.eta = form.eta;
   a.setup.hscale = opt.hscale;
   a.stencil = build_stencil(a.setup);
-  a.tangent = material_tangent(a.setup.material, a.setup.F0, lat.dim);
+  a.tangent = opt.flow != 1.0 ? flowed_tangent(a.setup.material, a.setup.F0, lat.dim)
+                              : material_tangent(a.setup.material, a.setup.F0, lat.dim);
   return a;
+}
+
+// the spacing that fix csph/dt takes in the state F0: the shortest partner distance, and for a
+// plastic particle at least V0^(1/d) lambda_min(F0) (PairCSPH::continuum_spacing)
+double rule_spacing(const Analysis &a, bool plastic)
+{
+  double shortest = HUGE_VAL;
+  for (const StencilSite &site : a.stencil.sites)
+    if (site.offset.squaredNorm() > 0.0)
+      shortest = std::min(shortest, (a.setup.F0 * site.offset).norm());
+  if (!plastic) return shortest;
+  return std::max(shortest, std::pow(a.stencil.volume, 1.0 / a.dim) * smallest_stretch(a.setup.F0));
 }
 
 // the zone summary: largest frequency, the weakest mode where max |reduced - round| >= 1/4
@@ -271,7 +294,8 @@ void print_form(const Options &opt, const Lattice &lat, const Form &form)
       ? stiffest_modulus(law, 0.0, lat.dim, form.eta)
       : stiffest_modulus(law, form.hourglass, lat.dim);
   // velocity Verlet is stable for omega dt < 2; fix csph/dt takes dt = C spacing / sqrt(rule)
-  const double critical = 2.0 * std::sqrt(rule) / zone.omega_max;
+  const double critical =
+      2.0 * std::sqrt(rule) / (zone.omega_max * rule_spacing(a, opt.flow != 1.0));
   const Vec3 axis = Vec3::Unit(0), diagonal = Vec3(1.0, lat.dim > 1, lat.dim > 2);
   std::printf("| %s | %s | %zu | %.4f | %.4f | %s (lowest at %s) | %.3f | %.3f | %.1f | %.1f |%s\n",
               lat.name.c_str(), form.name.c_str(), a.stencil.sites.size() - 1, zone.omega_max,
@@ -353,9 +377,9 @@ int main(int argc, char **argv)
 {
   const Options opt = parse(argc, argv);
   std::printf("csph_dispersion: kernel %s, support %g spacings, nu %g (1-D: linear volumetric), "
-              "state stretch %g rotation %g deg\n\n",
+              "state stretch %g plastic flow %g rotation %g deg\n\n",
               opt.kernel == KernelType::CUBIC_SPLINE ? "cubic" : "wendland", opt.support, opt.nu,
-              opt.stretch, opt.rotate);
+              opt.stretch, opt.flow, opt.rotate);
   std::printf(
       "| lattice | form | partners | omega_max | weakest mechanism of TL0 | minimum of each "
       "branch, reduced k >= 1/4 from 0 | max n S/trM | critical Courant of fix csph/dt | ppw for 1 "

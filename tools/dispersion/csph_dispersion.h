@@ -27,9 +27,11 @@
 #include "csph_kernel.h"
 #include "csph_linalg.h"
 #include "csph_material.h"
+#include "csph_plasticity.h"
 
 #include <array>
 #include <complex>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -151,9 +153,10 @@ namespace Dispersion {
     return st;
   }
 
-  // A_abcd = dP_ab / dF_cd at F0, by central differences of the material's first Piola stress,
+  // A_abcd = dP_ab / dF_cd at F0 of a first Piola stress P(F), by central differences,
   // restricted to the active directions (plane strain in 2-D)
-  inline Tangent material_tangent(const Material &law, const Mat3 &F0, int dim)
+  inline Tangent tangent_of(const std::function<Mat3(const Mat3 &)> &first_piola, const Mat3 &F0,
+                            int dim)
   {
     Tangent A{};
     const double step = 1.0e-6;
@@ -162,11 +165,47 @@ namespace Dispersion {
         Mat3 plus = F0, minus = F0;
         plus(c, d) += step;
         minus(c, d) -= step;
-        const Mat3 dP = (law.first_piola(plus) - law.first_piola(minus)) / (2.0 * step);
+        const Mat3 dP = (first_piola(plus) - first_piola(minus)) / (2.0 * step);
         for (int a = 0; a < dim; a++)
           for (int b = 0; b < dim; b++) A[27 * a + 9 * b + 3 * c + d] = dP(a, b);
       }
     return A;
+  }
+
+  // the material's tangent at F0
+  inline Tangent material_tangent(const Material &law, const Mat3 &F0, int dim)
+  {
+    return tangent_of(
+        [&](const Mat3 &F) {
+          return Mat3(law.first_piola(F));
+        },
+        F0, dim);
+  }
+
+  // The isochoric plastic flow of a compression S along the first axis: diag(S, S^-1/2,
+  // S^-1/2), in plane strain diag(S, 1/S)
+  inline Mat3 isochoric_compression(double S, int dim)
+  {
+    Mat3 F = Mat3::Identity();
+    F(0, 0) = S;
+    for (int d = 1; d < dim; d++) F(d, d) = std::pow(S, -1.0 / (dim - 1));
+    return F;
+  }
+
+  // The tangent of a J2 solid with the elastic moduli of `law` (Hencky elasticity) that has
+  // flowed plastically to F0, its elastic strain zero (Cp = F0^T F0): the elastic, unloading,
+  // response, the stiffest that the flowed state has. Its stiffness in the reference weights
+  // grows as F0 compresses the stencil: A ~ F0^-1 C F0^-T.
+  inline Tangent flowed_tangent(const Material &law, const Mat3 &F0, int dim)
+  {
+    const J2Plasticity elastic{law.kappa, law.mu, HUGE_VAL, 0.0};
+    PlasticState flowed;
+    flowed.cp_inverse = (F0.transpose() * F0).inverse();
+    return tangent_of(
+        [&](const Mat3 &F) {
+          return J2Plasticity::first_piola(elastic.return_map(F, flowed), F);
+        },
+        F0, dim);
   }
 
   // The symbols of one wave vector: gamma (of G, stabilised for eta > 0) and S

@@ -250,3 +250,32 @@ TEST(Dispersion, SparseLowestModeEqualsDense)
   EXPECT_GT(dense, 0.0);
   EXPECT_NEAR(lowest_frequency(body), dense, 1e-9 * dense);
 }
+
+// A J2 solid that has flowed to the isochoric compression S along x, its elastic strain zero:
+// at S = 1 its tangent is the elastic one; compressed, the reference stencil's largest frequency
+// grows as 1/S (its stiffness in the reference weights as F^-1 C F^-T), so the stable step
+// follows lambda_min(F) = S, the spacing that fix csph/dt takes for a plastic particle
+TEST(Dispersion, FlowedStencilStableStepFollowsTheCompression)
+{
+  for (const char *name : {"square", "cubic"}) {
+    for (double hourglass : {0.0, 0.25}) {
+      const LatticeSetup setup = lattice_setup(name, hourglass);
+      const int dim = setup.lattice.dim;
+      const Tangent elastic = material_tangent(setup.material, Mat3::Identity(), dim);
+      const Tangent unflowed = flowed_tangent(setup.material, Mat3::Identity(), dim);
+      for (int i = 0; i < 81; i++) EXPECT_NEAR(unflowed[i], elastic[i], 1e-6) << name;
+      const Stencil st = build_stencil(setup);
+      const auto largest = [&](double S) {
+        const Tangent A = flowed_tangent(setup.material, isochoric_compression(S, dim), dim);
+        double omega_max = 0.0;
+        for (const ZonePoint &p : zone_symbols(st, setup, 16))
+          omega_max = std::max(omega_max,
+                               frequencies(stiffness(p.symbol, st, A, dim), st.volume, dim).back());
+        return omega_max;
+      };
+      const double at_08 = 0.8 * largest(0.8);
+      for (double S : {0.5, 0.25}) EXPECT_NEAR(S * largest(S), at_08, 0.02 * at_08) << name << S;
+      EXPECT_NEAR(isochoric_compression(0.5, dim).determinant(), 1.0, 1e-12);
+    }
+  }
+}
