@@ -39,8 +39,8 @@ def performance(runner, quick, info):
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 600
     repeats = 1 if quick else 3
-    runs, parallel = performance_runs(runner, big, small, steps)
-    plastic, plastic_parallel = taylor_cost_runs(runner)
+    runs, parallel = performance_runs(runner, big, small, steps, repeats)
+    plastic, plastic_parallel = taylor_cost_runs(runner, repeats)
     flow, flow_parallel = flow_cost_runs(runner, repeats, "0.004" if quick else FLOW_TRAVEL)
     stepping = time_step_runs(runner, repeats)
     runner.execute(runs + plastic + flow + stepping, jobs=1)
@@ -52,7 +52,8 @@ def performance(runner, quick, info):
     targets = performance_targets(by, big, small, parallel) + \
         plastic_targets(by, plastic_parallel) + flow_targets(by, flow_parallel) + \
         [time_step_target(by)]
-    lines = performance_lines(by, big, small, steps, targets) + instruction_lines(counts)
+    lines = performance_lines(by, big, small, steps, repeats, targets) + \
+        instruction_lines(counts)
     for name, value, goal, ok in targets:
         print(f"TARGET {name}: {value:.3g} (goal {goal}) {'met' if ok else 'NOT met'}",
               flush=True)
@@ -61,13 +62,14 @@ def performance(runner, quick, info):
     return lines
 
 
-def performance_runs(runner, big, small, steps):
-    """every case three times, interleaved; returns the runs and the back-to-back triples (TL
-    on 1 rank, 2 ranks, 2 threads) of the speed-ups"""
+def performance_runs(runner, big, small, steps, repeats):
+    """every case `repeats` times, interleaved; returns the runs and the back-to-back triples
+    (TL on 1 rank, 2 ranks, 2 threads) of the speed-ups"""
     runs, parallel = [], []
-    # every case three times, interleaved, keeping the fastest: the host's speed drifts by tens
-    # of %. The speed-ups come from runs made back to back: TL on 1 rank, 2 ranks, 2 threads.
-    for repeat in (1, 2, 3):
+    # every case three times (once with --quick), interleaved, keeping the fastest: the host's
+    # speed drifts by tens of %. The speed-ups come from runs made back to back: TL on 1 rank,
+    # 2 ranks, 2 threads.
+    for repeat in range(1, repeats + 1):
         first = len(runs)
         one = cylinder_run(runner, "TL", big, 1.88, 0, pair="csph/tlsph",
                            tag=f"_perf{repeat}_np1", steps=steps)
@@ -92,12 +94,12 @@ def performance_runs(runner, big, small, steps):
     return runs, parallel
 
 
-def taylor_cost_runs(runner):
-    """three interleaved repeats of the Taylor bar's first 10 us: elastic and J2 on 1 rank,
-    J2 on 2 ranks (balanced) and on 2 OpenMP threads; returns the runs and the back-to-back
-    triples of the speed-ups"""
+def taylor_cost_runs(runner, repeats):
+    """interleaved repeats of the Taylor bar's first 10 us: elastic and J2 on 1 rank, J2 on 2
+    ranks (balanced) and on 2 OpenMP threads; returns the runs and the back-to-back triples of
+    the speed-ups"""
     runs, parallel = [], []
-    for repeat in (1, 2, 3):
+    for repeat in range(1, repeats + 1):
         def case(label, material="taylor_copper", extra=()):
             return taylor_case(runner, f"{label} perf{repeat}", label, TAYLOR_SPACING, material,
                                TAYLOR_TIME, extra)
@@ -311,13 +313,14 @@ def performance_targets(by, big, small, parallel):
     ]
 
 
-def performance_lines(by, big, small, steps, targets):
+def performance_lines(by, big, small, steps, repeats, targets):
     """the scene's summary: what was run, the targets, and the cost and memory of each
     formulation"""
     natoms = by[("TL", big, 1)].log.get("atoms")
+    kept = "the fastest of three runs" if repeats == 3 else "one run"
     lines = ["## Performance (cylinder, one run at a time)", "",
              f"{natoms} particles (h = {big}), {steps} steps from the initial state at "
-             f"1.88 m/s, PSUL with eta = {ETA_3D}; the fastest of three runs of each case, "
+             f"1.88 m/s, PSUL with eta = {ETA_3D}; {kept} of each case, "
              f"wall time of the run loop (setup excluded) on 1 rank, per "
              f"particle-step; 2 ranks, or 2 threads of csph/tlsph/omp (wall time), for the "
              f"speed-ups. Memory: peak RSS of the process, and "
