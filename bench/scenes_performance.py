@@ -5,6 +5,7 @@ See doc/benchmarks.md for what the numbers mean."""
 import math
 import os
 import shutil
+import subprocess
 
 from instructions import counted, per_particle_step
 from report import cost, write_table
@@ -43,7 +44,9 @@ def performance(runner, quick, info):
     plastic, plastic_parallel = taylor_cost_runs(runner, repeats)
     flow, flow_parallel = flow_cost_runs(runner, repeats, "0.004" if quick else FLOW_TRAVEL)
     stepping = time_step_runs(runner, repeats)
+    round_trips = [cache_line_round_trip(runner)]
     runner.execute(runs + plastic + flow + stepping, jobs=1)
+    round_trips.append(cache_line_round_trip(runner))
     # instruction counts do not depend on what else runs
     counts = instruction_runs(runner) if shutil.which("valgrind") and not quick else []
     runner.execute([run for _, short, long in counts for run in (short, long)])
@@ -53,7 +56,7 @@ def performance(runner, quick, info):
         plastic_targets(by, plastic_parallel) + flow_targets(by, flow_parallel) + \
         [time_step_target(by)]
     lines = performance_lines(by, big, small, steps, repeats, targets) + \
-        instruction_lines(counts)
+        instruction_lines(counts) + round_trip_lines(round_trips)
     for name, value, goal, ok in targets:
         print(f"TARGET {name}: {value:.3g} (goal {goal}) {'met' if ok else 'NOT met'}",
               flush=True)
@@ -193,6 +196,31 @@ def instruction_lines(cases):
     lines += [f"| {label} | {per_particle_step(short, long):.0f} |"
               for label, short, long in cases]
     return lines
+
+
+def cache_line_round_trip(runner):
+    """ns for a cache line to go from CPU 0 to CPU 1 and back (bench/cache_line_round_trip.c,
+    built with the system's C compiler); nan where it cannot be built or run"""
+    program = runner.path("cache_line_round_trip")
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "cache_line_round_trip.c")
+    try:
+        if not os.path.exists(program):
+            subprocess.run(["cc", "-O2", "-pthread", source, "-o", program], check=True,
+                           capture_output=True)
+        done = subprocess.run([program], check=True, capture_output=True, text=True,
+                              timeout=60)
+        return float(done.stdout)
+    except (OSError, ValueError, subprocess.SubprocessError):
+        return math.nan
+
+
+def round_trip_lines(round_trips):
+    """the host's cross-CPU latency before and after the timed runs"""
+    before, after = round_trips
+    return ["", f"Round trip of a cache line between CPUs 0 and 1 "
+            f"(bench/cache_line_round_trip.c): {before:.0f} ns before the timed runs, "
+            f"{after:.0f} ns after them. The 2-thread runs move the threads' force arrays "
+            f"between the two CPUs every step; the 2-rank runs exchange only their ghosts."]
 
 
 def speedups(parallel):
