@@ -34,9 +34,10 @@ COUNT_TAYLOR_TIMES = (3.0e-7, 6.0e-7)
 
 def performance(runner, quick, info):
     """the cylinder at h = 0.0405 (15633 particles), one run at a time, 1 rank (and TL on 2
-    ranks, and on 2 OpenMP threads):
-    cost per particle-step, the ratios the performance targets name, and memory; each case
-    is run three times and the fastest run kept"""
+    ranks, and on 2 OpenMP threads): cost per particle-step, the ratios the performance
+    targets name, and memory; the Taylor bar and the flow round for the plastic targets; the
+    instructions of a few cases (callgrind). Each timed case is run three times (once with
+    --quick) and the fastest run kept"""
     big, small = (0.054, 0.081) if quick else (0.0405, 0.081)
     steps = 100 if quick else 600
     repeats = 1 if quick else 3
