@@ -30,6 +30,8 @@ FLOW_RESOLUTION, FLOW_TRAVEL, FLOW_UL = 10, "0.02", "csph/ulsph update 20"
 # between 40 and 100 steps, the Taylor bar at 0.81 mm between 0.3 and 0.6 us
 COUNT_SPACING, COUNT_STEPS, COUNTED_FORMS = 0.081, (40, 100), ("TL0", "TL", "UL20")
 COUNT_TAYLOR_TIMES = (3.0e-7, 6.0e-7)
+# LAMMPS's switches for 2 OpenMP threads
+OMP2 = ("-sf", "omp", "-pk", "omp", "2")
 
 
 def performance(runner, quick, info):
@@ -82,7 +84,7 @@ def performance_runs(runner, big, small, steps, repeats):
         two.ranks = 2
         threads = cylinder_run(runner, "TL omp2", big, 1.88, 0, pair="csph/tlsph",
                                tag=f"_perf{repeat}_omp2", steps=steps)
-        threads.args += ["-sf", "omp", "-pk", "omp", "2"]
+        threads.args += OMP2
         runs += [one, two, threads]
         parallel.append((one, two, threads))
         for h in (big, small):
@@ -104,25 +106,35 @@ def taylor_cost_runs(runner, repeats):
     the speed-ups"""
     runs, parallel = [], []
     for repeat in range(1, repeats + 1):
-        def case(label, material="taylor_copper", extra=()):
-            return taylor_case(runner, f"{label} perf{repeat}", label, TAYLOR_SPACING, material,
-                               TAYLOR_TIME, extra)
-        elastic = case("Taylor elastic", material="taylor_copper_elastic")
-        one = case("Taylor J2")
-        two = case("Taylor J2 np2", extra=("-var", "balance", str(TAYLOR_BALANCE)))
-        two.ranks = 2
-        threads = case("Taylor J2 omp2", extra=("-sf", "omp", "-pk", "omp", "2"))
-        runs += [elastic, one, two, threads]
-        parallel.append((one, two, threads))
+        def case(label, extra=(), material="taylor_copper"):
+            return taylor_case(runner, f"{label} perf{repeat}", label, TAYLOR_SPACING,
+                               material=material, tend=TAYLOR_TIME, extra=extra)
+        runs.append(case("Taylor elastic", material="taylor_copper_elastic"))
+        triple = scaling_triple(case, "Taylor J2", ("-var", "balance", str(TAYLOR_BALANCE)))
+        runs += triple
+        parallel.append(triple)
     return runs, parallel
 
 
-def taylor_case(runner, name, label, spacing, material, tend, extra=()):
-    """the Taylor bar with csph/tlsph and a material of examples/taylor_bar to time tend"""
-    run = taylor_run(runner, name, spacing, "csph/tlsph")
+def scaling_triple(case, label, rank_extra=()):
+    """case(label, extra) on 1 rank, with rank_extra on 2 ranks, and on 2 OpenMP threads,
+    labelled label, label np2 and label omp2"""
+    one, two, threads = case(label), case(f"{label} np2", rank_extra), case(f"{label} omp2", OMP2)
+    two.ranks = 2
+    return one, two, threads
+
+
+def taylor_case(runner, name, label, spacing, pair="csph/tlsph", material=None, tend=None,
+                extra=()):
+    """the Taylor bar with a material of examples/taylor_bar (its default if None) to time tend
+    (the input's 80 us if None)"""
+    run = taylor_run(runner, name, spacing, pair)
     run.label, run.resolution = label, spacing
-    run.args += ["-var", "material", material, "-var", "tend", repr(tend),
-                 "-var", "sample", str(TAYLOR_SAMPLE), *extra]
+    if material:
+        run.args += ["-var", "material", material]
+    if tend:
+        run.args += ["-var", "tend", repr(tend)]
+    run.args += ["-var", "sample", str(TAYLOR_SAMPLE), *extra]
     return run
 
 
@@ -131,52 +143,42 @@ def flow_cost_runs(runner, repeats, travel):
     OpenMP threads, interleaved; returns the runs and the back-to-back triples of the UL"""
     runs, parallel = [], []
     for repeat in range(repeats):
-        def case(label, pair, extra=()):
+        def case(label, extra=(), pair=FLOW_UL):
             run = flow_run(runner, f"{label} perf{repeat}", FLOW_RESOLUTION, pair)
             run.label = label
             run.args += ["-var", "travel", travel, "-var", "sample", "1000", *extra]
             return run
-        total = case("flow TL", "csph/tlsph")
-        one = case("flow UL20", FLOW_UL)
-        two = case("flow UL20 np2", FLOW_UL)
-        two.ranks = 2
-        threads = case("flow UL20 omp2", FLOW_UL, extra=("-sf", "omp", "-pk", "omp", "2"))
-        runs += [total, one, two, threads]
-        parallel.append((one, two, threads))
+        runs.append(case("flow TL", pair="csph/tlsph"))
+        triple = scaling_triple(case, "flow UL20")
+        runs += triple
+        parallel.append(triple)
     return runs, parallel
 
 
 def time_step_runs(runner, repeats):
     """the whole Taylor impact at 0.81 mm with the default and with the quadratic energy"""
-    runs = []
-    for repeat in range(repeats):
-        for label, pair in (("Taylor default energy", "csph/tlsph"),
-                            ("Taylor quadratic energy", "csph/tlsph hourglass/yield none")):
-            run = taylor_run(runner, f"{label} step{repeat}", STEP_SPACING, pair)
-            run.label, run.resolution = label, STEP_SPACING
-            run.args += ["-var", "sample", str(TAYLOR_SAMPLE)]
-            runs.append(run)
-    return runs
+    return [taylor_case(runner, f"{label} step{repeat}", label, STEP_SPACING, pair=pair)
+            for repeat in range(repeats)
+            for label, pair in (("Taylor default energy", "csph/tlsph"),
+                                ("Taylor quadratic energy", "csph/tlsph hourglass/yield none"))]
 
 
 def instruction_runs(runner):
     """(label, short run, long run) of each case whose instructions are counted"""
     forms = dict(PERFORMANCE_FORMS)
+    bodies = [(label, dict(pair=forms[label])) for label in COUNTED_FORMS] + \
+        [("MACHDYN hg10", dict(hg=10.0))]
     cases = []
-    for label in COUNTED_FORMS:
-        cases.append((label, *[cylinder_run(runner, label, COUNT_SPACING, 1.88, 0,
-                                            pair=forms[label], tag=f"_count{steps}",
-                                            steps=steps) for steps in COUNT_STEPS]))
-    cases.append(("MACHDYN hg10", *[cylinder_run(runner, "MACHDYN hg10", COUNT_SPACING, 1.88, 0,
-                                                 hg=10.0, tag=f"_count{steps}", steps=steps)
-                                    for steps in COUNT_STEPS]))
-    for _, short, long in cases:
-        short.args += ["-var", "sample", "100"]
-        long.args += ["-var", "sample", "100"]
+    for label, style in bodies:
+        pair_of_runs = [cylinder_run(runner, label, COUNT_SPACING, 1.88, 0, tag=f"_count{steps}",
+                                     steps=steps, **style) for steps in COUNT_STEPS]
+        for run in pair_of_runs:
+            run.args += ["-var", "sample", "100"]
+        cases.append((label, *pair_of_runs))
     for label, material in (("Taylor elastic", "taylor_copper_elastic"),
                             ("Taylor J2", "taylor_copper")):
         cases.append((label, *[taylor_case(runner, f"{label} count{i}", label, STEP_SPACING,
-                                           material, tend)
+                                           material=material, tend=tend)
                                for i, tend in enumerate(COUNT_TAYLOR_TIMES)]))
     for _, short, long in cases:
         counted(runner, short)
