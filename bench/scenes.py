@@ -2,7 +2,8 @@
 scenes_convergence.py (plate, cantilever, cylinder), scenes_hard.py (the hard cases with their
 pass/fail criteria), scenes_performance.py (cost and memory of the cylinder), scenes_contact.py
 (colliding rings, crushed ring, symmetric Taylor impact), scenes_taylor.py
-and scenes_flow.py (the opt-in Taylor bar and flow round a disc), scenes_locking.py (the opt-in
+and scenes_flow.py (the opt-in Taylor bar, and the flow round a disc with the simple shear of a
+J2 layer), scenes_locking.py (the opt-in
 tube and Cook's membrane); scenes_common.py holds what
 they share. See doc/benchmarks.md for what
 the numbers mean."""

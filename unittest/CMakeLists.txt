@@ -50,6 +50,9 @@ csph_add_test(CSPH:example:taylor_bar_against_reference ${CSPH_PYTHON}
 csph_add_test(CSPH:example:no_locking_tube_and_cook ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_locking.py $<TARGET_FILE:lmp>
               ${CMAKE_SOURCE_DIR}/examples)
+csph_add_test(CSPH:example:simple_shear_flow_stress ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_simple_shear.py $<TARGET_FILE:lmp>
+              ${CMAKE_SOURCE_DIR}/examples/simple_shear)
 csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder

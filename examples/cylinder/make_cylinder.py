@@ -97,9 +97,10 @@ def perturb(atoms, amplitude, seed):
     return [(kind, [c + rng.uniform(-amplitude, amplitude) for c in p]) for kind, p in atoms]
 
 
-def write_data(path, atoms, h, density, title, style="csph", span=None, volume=None):
+def write_data(path, atoms, h, density, title, style="csph", span=None, volume=None, box=None):
     """atoms as (type, position), each of volume h^3 (or volume), or as (type, position, volume),
-    in atom style csph or smd;
+    in atom style csph or smd, in the box [-span, span]^3 or box = ((xlo, xhi), (ylo, yhi),
+    (zlo, zhi));
     smd bodies have a single type, as MACHDYN's smd/tlsph takes coefficients for I = J only
     and then finds cross-type pairs unset (inputs select the base and the tip by position)"""
     if span is None:
@@ -109,8 +110,9 @@ def write_data(path, atoms, h, density, title, style="csph", span=None, volume=N
     ntypes = max(atom[0] for atom in atoms)
     with open(path, "w") as out:
         out.write(f"{title}\n\n{len(atoms)} atoms\n{ntypes} atom types\n\n")
-        for axis in "xyz":
-            out.write(f"{-span:.6f} {span:.6f} {axis}lo {axis}hi\n")
+        for axis, (lo, hi) in zip("xyz", box or [(-span, span)] * 3):
+            bounds = f"{lo:.15g} {hi:.15g}" if box else f"{lo:.6f} {hi:.6f}"
+            out.write(f"{bounds} {axis}lo {axis}hi\n")
         out.write(f"\nAtoms # {style}\n\n")
         for n, (kind, p, *own) in enumerate(atoms, start=1):
             volume_n = own[0] if own else volume or h ** 3

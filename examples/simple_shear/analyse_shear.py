@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Measures of in.simple_shear runs: the shear reached, the shear stress over k (mean over
+gamma >= 0.5, and its largest departure from 1 there), the change of the layer's height (at the
+end, and the largest), and from the final dump (-var final) the spread of the plastic strain
+across the layer (the largest row mean over the smallest, 1 in a uniform shear: a band gives
+more), the closest and widest row spacing over dx (rows kept as they were numbered), the
+mean J - 1. Writes OUT.md and OUT.png (stress and height against gamma).
+Usage: analyse_shear.py OUT LABEL=NAME ...   (NAME.dat, and NAME.final if it exists)"""
+import math
+import os
+import sys
+
+import numpy as np
+
+SPACING = 0.002
+WALL_ROWS = 2
+
+
+def history(name):
+    path = name + ".dat"
+    return np.loadtxt(path, ndmin=2) if os.path.exists(path) else np.zeros((0, 5))
+
+
+def row_profile(path, columns):
+    """per row of the layer (in order of its initial height): mean plastic strain, mean y"""
+    atoms = np.loadtxt(path, skiprows=9, ndmin=2)
+    ids, y, strain, jacobian = atoms[:, 0].astype(int) - 1, atoms[:, 3], atoms[:, 4], atoms[:, 5]
+    layer = atoms[:, 1] == 1
+    rows_total = int(round(len(atoms) / columns))
+    row = ids % rows_total
+    means = [(strain[row == r].mean(), y[row == r].mean())
+             for r in range(WALL_ROWS, rows_total - WALL_ROWS)]
+    return np.array(means), jacobian[layer].mean() - 1.0
+
+
+def summary(name, columns=20):
+    data = history(name)
+    s = dict(shear=math.nan, tau=math.nan, tau_departure=math.nan, height=math.nan,
+             height_largest=math.nan, strain_spread=math.nan, spacing_min=math.nan,
+             spacing_max=math.nan, J=math.nan)
+    if len(data) == 0:
+        return s
+    shear, tau, height = data[:, 1], data[:, 2], data[:, 3]
+    flowing = shear >= 0.5
+    s.update(shear=shear[-1], height=height[-1], height_largest=height[np.argmax(abs(height))])
+    if flowing.any():
+        s.update(tau=tau[flowing].mean(), tau_departure=np.max(abs(tau[flowing] - 1.0)))
+    if os.path.exists(name + ".final"):
+        rows, jacobian = row_profile(name + ".final", columns)
+        spacing = np.diff(rows[:, 1]) / SPACING
+        s.update(strain_spread=rows[:, 0].max() / max(rows[:, 0].min(), 1e-12),
+                 spacing_min=spacing.min(), spacing_max=spacing.max(), J=jacobian)
+    return s
+
+
+def write(out, runs):
+    lines = ["| run | shear reached | tau / k (mean, gamma >= 0.5) | largest departure | "
+             "height change, end | largest | plastic strain, largest row / smallest | row "
+             "spacing / dx, closest - widest | mean J - 1 |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    def shown(value, form):    # "-" where a run left no final dump (it failed)
+        return "-" if math.isnan(value) else format(value, form)
+
+    for label, name in runs:
+        s = summary(name)
+        spacing = (f"{shown(s['spacing_min'], '.2f')} - {shown(s['spacing_max'], '.2f')}"
+                   if not math.isnan(s["spacing_min"]) else "-")
+        lines.append(f"| {label} | {shown(s['shear'], '.2f')} | {shown(s['tau'], '.3f')} | "
+                     f"{shown(s['tau_departure'], '.3f')} | {shown(100 * s['height'], '+.2f')} % | "
+                     f"{shown(100 * s['height_largest'], '+.2f')} % | "
+                     f"{shown(s['strain_spread'], '.3g')} | {spacing} | {shown(s['J'], '+.1e')} |")
+    with open(out + ".md", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def plot(out, runs):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, (stress, height) = plt.subplots(1, 2, figsize=(10, 4))
+    for label, name in runs:
+        data = history(name)
+        if len(data):
+            stress.plot(data[:, 1], data[:, 2], lw=0.8, label=label)
+            height.plot(data[:, 1], 100 * data[:, 3], lw=0.8, label=label)
+    stress.axhline(1.0, color="k", lw=0.5)
+    stress.set(xlabel="shear gamma", ylabel="shear stress / k", ylim=(0.0, 2.0))
+    height.set(xlabel="shear gamma", ylabel="height change (%)")
+    height.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out + ".png", dpi=120)
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    runs = [arg.split("=", 1) for arg in sys.argv[2:]]
+    write(sys.argv[1], runs)
+    plot(sys.argv[1], runs)
+
+
+if __name__ == "__main__":
+    main()
