@@ -24,8 +24,8 @@ SHEAR_RUNS = [("csph/tlsph", "csph/tlsph"), ("UL update 20", "csph/ulsph update 
               ("UL update 20 memory none", "csph/ulsph update 20 memory none"),
               ("UL update 20 hourglass/yield 0.1", "csph/ulsph update 20 hourglass/yield 0.1")]
 SHEAR_COLUMNS = ["scene", "formulation", "particles", "steps", "wall_s", "shear", "tau",
-                 "tau_departure", "height", "strain_spread", "spacing_min", "spacing_max",
-                 "rebuilt", "note"]
+                 "tau_departure", "height", "stored", "strain_spread", "spacing_min",
+                 "spacing_max", "rebuilt", "note"]
 
 
 def analysis(folder="flow_round", name="analyse_flow"):
@@ -78,7 +78,7 @@ def shear_rows(runner, runs):
         updates = run.log.get("updates") or {}
         rows.append(dict(cost(run, float("nan")), scene="shear", formulation=run.label,
                          particles=run.log.get("atoms"), shear=s["shear"], tau=s["tau"],
-                         tau_departure=s["tau_departure"], height=s["height"],
+                         tau_departure=s["tau_departure"], height=s["height"], stored=s["stored"],
                          strain_spread=s["strain_spread"], spacing_min=s["spacing_min"],
                          spacing_max=s["spacing_max"], rebuilt=updates.get("rebuilt", ""),
                          note=failure_note(run)))
@@ -89,7 +89,9 @@ def shear_rows(runner, runs):
             "20 x 20 particles, G/k = 100, nu = 0.49, periodic along x, the top wall driven "
             "along x and free along y. tau = the mean shear stress over k for gamma >= 0.5 "
             "(exact: 1), tau_departure its largest departure from 1 there; height = the change "
-            "of the distance between the walls at the end (exact: 0); strain_spread = the "
+            "of the distance between the walls at the end (exact: 0); stored = the potential "
+            "energy (strain and hourglass) at the end over k^2 / (2 G) times the particles' "
+            "area (at most about 1 in a steady flow); strain_spread = the "
             "largest row mean of the plastic strain over the smallest (1 in a uniform shear); "
             "spacing = the closest and widest row spacing over dx at the end. shear.png: "
             "stress and height against gamma.", "",

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Measures of in.simple_shear runs: the shear reached, the shear stress over k (mean over
 gamma >= 0.5, and its largest departure from 1 there), the change of the layer's height (at the
-end, and the largest), and from the final dump (-var final) the spread of the plastic strain
+end, and the largest), the stored (potential) energy at the end over the elastic energy at yield, and from the final dump (-var final) the spread of the plastic strain
 across the layer (the largest row mean over the smallest, 1 in a uniform shear: a band gives
 more), the closest and widest row spacing over dx (rows kept as they were numbered), the
 mean J - 1. Writes OUT.md and OUT.png (stress and height against gamma).
@@ -18,7 +18,7 @@ WALL_ROWS = 2
 
 def history(name):
     path = name + ".dat"
-    return np.loadtxt(path, ndmin=2) if os.path.exists(path) else np.zeros((0, 5))
+    return np.loadtxt(path, ndmin=2) if os.path.exists(path) else np.zeros((0, 6))
 
 
 def row_profile(path, columns):
@@ -36,13 +36,14 @@ def row_profile(path, columns):
 def summary(name, columns=20):
     data = history(name)
     s = dict(shear=math.nan, tau=math.nan, tau_departure=math.nan, height=math.nan,
-             height_largest=math.nan, strain_spread=math.nan, spacing_min=math.nan,
-             spacing_max=math.nan, J=math.nan)
+             height_largest=math.nan, stored=math.nan, strain_spread=math.nan,
+             spacing_min=math.nan, spacing_max=math.nan, J=math.nan)
     if len(data) == 0:
         return s
     shear, tau, height = data[:, 1], data[:, 2], data[:, 3]
     flowing = shear >= 0.5
-    s.update(shear=shear[-1], height=height[-1], height_largest=height[np.argmax(abs(height))])
+    s.update(shear=shear[-1], height=height[-1], height_largest=height[np.argmax(abs(height))],
+             stored=data[-1, 5])
     if flowing.any():
         s.update(tau=tau[flowing].mean(), tau_departure=np.max(abs(tau[flowing] - 1.0)))
     if os.path.exists(name + ".final"):
@@ -55,9 +56,9 @@ def summary(name, columns=20):
 
 def write(out, runs):
     lines = ["| run | shear reached | tau / k (mean, gamma >= 0.5) | largest departure | "
-             "height change, end | largest | plastic strain, largest row / smallest | row "
-             "spacing / dx, closest - widest | mean J - 1 |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "height change, end | largest | stored energy / yield's, end | plastic strain, largest "
+             "row / smallest | row spacing / dx, closest - widest | mean J - 1 |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     def shown(value, form):    # "-" where a run left no final dump (it failed)
         return "-" if math.isnan(value) else format(value, form)
 
@@ -67,7 +68,7 @@ def write(out, runs):
                    if not math.isnan(s["spacing_min"]) else "-")
         lines.append(f"| {label} | {shown(s['shear'], '.2f')} | {shown(s['tau'], '.3f')} | "
                      f"{shown(s['tau_departure'], '.3f')} | {shown(100 * s['height'], '+.2f')} % | "
-                     f"{shown(100 * s['height_largest'], '+.2f')} % | "
+                     f"{shown(100 * s['height_largest'], '+.2f')} % | {shown(s['stored'], '.2f')} | "
                      f"{shown(s['strain_spread'], '.3g')} | {spacing} | {shown(s['J'], '+.1e')} |")
     with open(out + ".md", "w") as f:
         f.write("\n".join(lines) + "\n")
