@@ -5,14 +5,15 @@ end, and the largest), the stored (potential) energy at the end over the elastic
 across the layer (the largest row mean over the smallest, 1 in a uniform shear: a band gives
 more), the closest and widest row spacing over dx (rows kept as they were numbered), the
 mean J - 1. Writes OUT.md and OUT.png (stress and height against gamma).
-Usage: analyse_shear.py OUT LABEL=NAME ...   (NAME.dat, and NAME.final if it exists)"""
+Usage: analyse_shear.py OUT LABEL=NAME[:COLUMNS:SPACING] ...   (NAME.dat, and NAME.final if it
+exists; a layer other than make_layer.py's default 20 columns at 0.002 m gives its own)"""
 import math
 import os
 import sys
 
 import numpy as np
 
-SPACING = 0.002
+COLUMNS, SPACING = 20, 0.002    # make_layer.py's defaults
 WALL_ROWS = 2
 
 
@@ -33,7 +34,7 @@ def row_profile(path, columns):
     return np.array(means), jacobian[layer].mean() - 1.0
 
 
-def summary(name, columns=20):
+def summary(name, columns=COLUMNS, spacing=SPACING):
     data = history(name)
     s = dict(shear=math.nan, tau=math.nan, tau_departure=math.nan, height=math.nan,
              height_largest=math.nan, stored=math.nan, strain_spread=math.nan,
@@ -48,10 +49,18 @@ def summary(name, columns=20):
         s.update(tau=tau[flowing].mean(), tau_departure=np.max(abs(tau[flowing] - 1.0)))
     if os.path.exists(name + ".final"):
         rows, jacobian = row_profile(name + ".final", columns)
-        spacing = np.diff(rows[:, 1]) / SPACING
+        gaps = np.diff(rows[:, 1]) / spacing
         s.update(strain_spread=rows[:, 0].max() / max(rows[:, 0].min(), 1e-12),
-                 spacing_min=spacing.min(), spacing_max=spacing.max(), J=jacobian)
+                 spacing_min=gaps.min(), spacing_max=gaps.max(), J=jacobian)
     return s
+
+
+def run_spec(name):
+    """NAME[:COLUMNS:SPACING] -> (NAME, columns, spacing)"""
+    parts = name.split(":")
+    if len(parts) == 3:
+        return parts[0], int(parts[1]), float(parts[2])
+    return name, COLUMNS, SPACING
 
 
 def write(out, runs):
@@ -63,7 +72,7 @@ def write(out, runs):
         return "-" if math.isnan(value) else format(value, form)
 
     for label, name in runs:
-        s = summary(name)
+        s = summary(*run_spec(name))
         spacing = (f"{shown(s['spacing_min'], '.2f')} - {shown(s['spacing_max'], '.2f')}"
                    if not math.isnan(s["spacing_min"]) else "-")
         lines.append(f"| {label} | {shown(s['shear'], '.2f')} | {shown(s['tau'], '.3f')} | "
@@ -81,7 +90,7 @@ def plot(out, runs):
     import matplotlib.pyplot as plt
     fig, (stress, height) = plt.subplots(1, 2, figsize=(10, 4))
     for label, name in runs:
-        data = history(name)
+        data = history(run_spec(name)[0])
         if len(data):
             stress.plot(data[:, 1], data[:, 2], lw=0.8, label=label)
             height.plot(data[:, 1], 100 * data[:, 3], lw=0.8, label=label)
