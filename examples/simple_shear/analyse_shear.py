@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Measures of in.simple_shear runs: the shear reached, the shear stress over k (mean over
 gamma >= 0.5, and its largest departure from 1 there), the change of the layer's height (at the
-end, and the largest), the stored (potential) energy at the end over the elastic energy at yield, and from the final dump (-var final) the spread of the plastic strain
-across the layer (the largest row mean over the smallest, 1 in a uniform shear: a band gives
-more), the closest and widest row spacing over dx (rows kept as they were numbered), the
-mean J - 1. Writes OUT.md and OUT.png (stress and height against gamma).
+end, and the largest), the stored (potential) energy at the end over the elastic energy at
+yield, and from the final dump (-var final) the spread of the plastic strain across the layer
+(the largest row mean over the smallest, 1 in a uniform shear: a band gives more), the
+closest and widest row spacing over dx (rows kept as they were numbered), the mean J - 1.
+Writes OUT.md and OUT.png (stress and height against gamma).
 Usage: analyse_shear.py OUT LABEL=NAME[:COLUMNS:SPACING] ...   (NAME.dat, and NAME.final if it
 exists; a layer other than make_layer.py's default 20 columns at 0.002 m gives its own)"""
 import math
@@ -63,21 +64,25 @@ def run_spec(name):
     return name, COLUMNS, SPACING
 
 
+def shown(value, form):
+    """a value as the table writes it: "-" where a run left none (it failed first)"""
+    return "-" if math.isnan(value) else format(value, form)
+
+
 def write(out, runs):
     lines = ["| run | shear reached | tau / k (mean, gamma >= 0.5) | largest departure | "
-             "height change, end | largest | stored energy / yield's, end | plastic strain, largest "
-             "row / smallest | row spacing / dx, closest - widest | mean J - 1 |",
+             "height change, end | largest | stored energy / yield's, end | plastic strain, "
+             "largest row / smallest | row spacing / dx, closest - widest | mean J - 1 |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
-    def shown(value, form):    # "-" where a run left no final dump (it failed)
-        return "-" if math.isnan(value) else format(value, form)
-
     for label, name in runs:
         s = summary(*run_spec(name))
-        spacing = (f"{shown(s['spacing_min'], '.2f')} - {shown(s['spacing_max'], '.2f')}"
-                   if not math.isnan(s["spacing_min"]) else "-")
+        spacing = ("-" if math.isnan(s["spacing_min"])
+                   else f"{s['spacing_min']:.2f} - {s['spacing_max']:.2f}")
         lines.append(f"| {label} | {shown(s['shear'], '.2f')} | {shown(s['tau'], '.3f')} | "
-                     f"{shown(s['tau_departure'], '.3f')} | {shown(100 * s['height'], '+.2f')} % | "
-                     f"{shown(100 * s['height_largest'], '+.2f')} % | {shown(s['stored'], '.2f')} | "
+                     f"{shown(s['tau_departure'], '.3f')} | "
+                     f"{shown(100 * s['height'], '+.2f')} % | "
+                     f"{shown(100 * s['height_largest'], '+.2f')} % | "
+                     f"{shown(s['stored'], '.2f')} | "
                      f"{shown(s['strain_spread'], '.3g')} | {spacing} | {shown(s['J'], '+.1e')} |")
     with open(out + ".md", "w") as f:
         f.write("\n".join(lines) + "\n")
