@@ -92,6 +92,24 @@ inline std::pair<double, double> forget_residuals(const ActiveDims &active, int 
   return {before, squares()};
 }
 
+// With its residuals a flowing material forgets the weights of its partners, w_k <- keep w_k +
+// (1 - keep) w0_k, with w0_k (`renewed`) the kernel weights of their distances now: a weight set
+// when its partner joined does not follow the arrangement that the flow makes, and the lagged
+// weights let a sheared J2 layer compact while every J stays 1 (examples/simple_shear: 7.6 % of
+// its height at a shear of 6 with lagged weights, 1.0 % with forgotten ones). Returns false and
+// leaves the weights where the blended fit would be ill-conditioned (reciprocal condition below
+// `rcond_accept`: at an impact the renewed weights can rest on a few close partners). `scratch`
+// holds n values; `gradients` are overwritten.
+inline bool forget_weights(const ActiveDims &active, int n, const Vec3 *rest, const double *renewed,
+                           double keep, double rcond_accept, double *weights, double *scratch,
+                           Vec3 *gradients)
+{
+  for (int k = 0; k < n; ++k) scratch[k] = keep * weights[k] + (1.0 - keep) * renewed[k];
+  if (weighted_fit(active, n, rest, scratch, gradients).rcond < rcond_accept) return false;
+  for (int k = 0; k < n; ++k) weights[k] = scratch[k];
+  return true;
+}
+
 // the kernel weight w = V (-W'(r) / r) of a partner of volume V at kernel distance r
 inline double kernel_weight(const Kernel &at_support, double support, double distance,
                             double volume)

@@ -66,9 +66,9 @@ bool CSPHULConvected::parse(const std::string &key, const std::string &value, in
 
 /* ----------------------------------------------------------------------
    the yield limit of the hourglass energy already frees a flowing particle
-   from its hourglass energy, so it replaces the plastic memory: forgetting
-   the residuals of a limited energy, where they are large, injects energy
-   (Taylor bar at 0.81 mm: the energy grows 7-fold)
+   from its hourglass energy, so it replaces the plastic memory: with both,
+   nothing holds the non-affine modes of a flow (Taylor bar at 0.81 mm,
+   hourglass/yield 0.03 memory 0.05: final length 17.6 mm, -19 %)
 ------------------------------------------------------------------------- */
 
 void CSPHULConvected::finish_settings()
@@ -77,8 +77,8 @@ void CSPHULConvected::finish_settings()
   if (pair.given("memory") && memory > 0.0)
     error->all(FLERR,
                "{}: memory {} with hourglass/yield {}: the yield limit replaces the plastic "
-               "memory, and the two together inject energy; use memory none (the default "
-               "with hourglass/yield) or hourglass/yield none",
+               "memory, and with both nothing holds the non-affine modes of a flow; use "
+               "memory none (the default with hourglass/yield) or hourglass/yield none",
                pair.command(), memory, pair.hourglass_yield_ratio());
   memory = 0.0;
 }
@@ -270,8 +270,7 @@ bool CSPHULConvected::convect_row(int j, const CSPHFound &found, Mat3 &stretch)
   added += bigint(partners_scratch.size()) - kept;
   dropped += bigint(old.ids.size()) - kept;
   if (reweight > 0.0 && !CSPH::log_stretch_exceeds(stretch, reweight)) return false;
-  for (size_t k = 0; k < rest.size(); k++)
-    weights[k] = CSPH::kernel_weight(at, support, rest[k].norm(), atom->vfrac[partners_scratch[k]]);
+  rest_kernel_weights(j, weights);
   stretch.setIdentity();
   renewed++;
   return true;
@@ -382,12 +381,28 @@ double CSPHULConvected::renewed_coefficient(int j, const CSPH::GradientFit &fit)
 }
 
 /* ----------------------------------------------------------------------
-   a plastic particle that flowed by de_p since its last rebuild keeps the
-   fraction exp(-de_p / memory) of its residuals; returns the hourglass
-   energy released (counted as plastic work)
+   the kernel weights of the lengths of the rest offsets of the row being
+   written, for owned atom j
 ------------------------------------------------------------------------- */
 
-double CSPHULConvected::forget(int j, double coefficient, CSPH::GradientFit &fit, Mat3 &absorbed)
+void CSPHULConvected::rest_kernel_weights(int j, std::vector<double> &out) const
+{
+  const double support = pair.support(atom->type[j]);
+  const CSPH::Kernel at = pair.kernel_function().at_support(support);
+  out.resize(rest.size());
+  for (size_t k = 0; k < rest.size(); k++)
+    out[k] = CSPH::kernel_weight(at, support, rest[k].norm(), atom->vfrac[partners_scratch[k]]);
+}
+
+/* ----------------------------------------------------------------------
+   a plastic particle that flowed by de_p since its last rebuild keeps the
+   fraction keep = exp(-de_p / memory) of its residuals, and of its partners'
+   weights and its hourglass coefficient the fraction keep, the rest renewed
+   from the kernel (csph_convected.h); returns the hourglass energy released
+   (counted as plastic work)
+------------------------------------------------------------------------- */
+
+double CSPHULConvected::forget(int j, double &coefficient, CSPH::GradientFit &fit, Mat3 &absorbed)
 {
   if (memory <= 0.0 || !pair.material(atom->type[j]).plastic()) return 0.0;
   const CSPHLayout &rows = pair.stencil().layout();
@@ -396,10 +411,33 @@ double CSPHULConvected::forget(int j, double coefficient, CSPH::GradientFit &fit
       CSPH::plastic_strain(values + rows.plastic_values()) - values[rows.form_state() + 18];
   if (!(flowed > 0.0)) return 0.0;
   const int n = int(partners_scratch.size());
-  const auto [before, after] =
-      CSPH::forget_residuals(active, n, offsets.data(), weights.data(), std::exp(-flowed / memory),
-                             rest.data(), gradients.data(), fit, absorbed);
-  return 0.5 * coefficient * (before - after);
+  const double keep = std::exp(-flowed / memory);
+  const double before = row_hourglass_energy(coefficient);
+  rest_kernel_weights(j, renewed_weights);
+  weight_scratch.resize(n);
+  CSPH::forget_weights(active, n, rest.data(), renewed_weights.data(), keep, RCOND_ACCEPT,
+                       weights.data(), weight_scratch.data(), gradients.data());
+  CSPH::forget_residuals(active, n, offsets.data(), weights.data(), keep, rest.data(),
+                         gradients.data(), fit, absorbed);
+  if (rows.hourglass)
+    coefficient = keep * coefficient +
+        (1.0 - keep) *
+            CSPH::hourglass_coefficient(pair.hourglass_stiffness(j), atom->vfrac[j], fit.moment,
+                                        active.count());
+  return before - row_hourglass_energy(coefficient);
+}
+
+/* ----------------------------------------------------------------------
+   the hourglass energy of the row being written (rest, offsets, weights)
+   with coefficient c (quadratic: the memory never runs with hourglass/yield)
+------------------------------------------------------------------------- */
+
+double CSPHULConvected::row_hourglass_energy(double coefficient) const
+{
+  double squares = 0.0;
+  for (size_t k = 0; k < rest.size(); k++)
+    squares += weights[k] * (offsets[k] - rest[k]).squaredNorm();
+  return 0.5 * coefficient * squares;
 }
 
 /* ---------------------------------------------------------------------- */

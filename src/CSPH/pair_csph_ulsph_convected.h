@@ -82,12 +82,15 @@ class CSPHULConvected : public CSPHULForm {
   std::vector<CSPH::Vec3> rest, offsets, gradients;
   std::vector<double> weights;
   std::vector<int> partners_scratch;
+  std::vector<double> renewed_weights, weight_scratch;    // of forget()
 
   CSPH::Mat3 push_state(int j);
   void keep_row();
   bool convect_row(int j, const CSPHFound &, CSPH::Mat3 &stretch);
   double write_row(int j, const CSPH::Mat3 &stretch, bool required, bool renew);
-  double forget(int j, double coefficient, CSPH::GradientFit &, CSPH::Mat3 &absorbed);
+  double forget(int j, double &coefficient, CSPH::GradientFit &, CSPH::Mat3 &absorbed);
+  double row_hourglass_energy(double coefficient) const;
+  void rest_kernel_weights(int j, std::vector<double> &out) const;
   double renewed_coefficient(int j, const CSPH::GradientFit &) const;
 };
 

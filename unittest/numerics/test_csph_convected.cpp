@@ -1,7 +1,7 @@
 // Unit tests for src/CSPH/csph_convected.h: the fit of current offsets to rest offsets with given
 // weights, the absorption of its affine part (after which the fit is exactly the identity and
 // the residuals are least-squares orthogonal), its exactness for affine motion, and the
-// forgetting of residuals, in 2-D and 3-D with random clouds and weights.
+// forgetting of residuals and weights, in 2-D and 3-D with random clouds and weights.
 
 #include "csph_convected.h"
 
@@ -117,4 +117,33 @@ TEST(Convected, ForgettingScalesTheResiduals)
     const Mat3 f = CSPH::fitted_gradient(row.active, 14, row.offsets.data(), row.gradients.data());
     EXPECT_LT((f - Mat3::Identity()).norm(), 1.0e-12) << keep;
   }
+}
+
+// forgetting the weights blends them toward the renewed ones by `keep` (1: as they were, 0: the
+// renewed ones), and the fit with the blended weights stays exact for affine offsets; a blend
+// whose fit would be ill-conditioned (the renewed weights on one partner alone) is refused and
+// leaves the weights as they were
+TEST(Convected, ForgettingBlendsTheWeights)
+{
+  const Mat3 map = random_map(3, 23);
+  for (const double keep : {0.0, 0.3, 1.0}) {
+    Row row = random_row(3, 14, map, 0.0, 13);
+    std::vector<double> renewed(14), scratch(14);
+    for (int k = 0; k < 14; k++) renewed[k] = 0.5 + 0.03 * k;
+    const std::vector<double> lagged = row.weights;
+    ASSERT_TRUE(CSPH::forget_weights(row.active, 14, row.rest.data(), renewed.data(), keep, 1e-2,
+                                     row.weights.data(), scratch.data(), row.gradients.data()));
+    for (int k = 0; k < 14; k++)
+      EXPECT_NEAR(row.weights[k], keep * lagged[k] + (1.0 - keep) * renewed[k], 1e-15) << keep;
+    CSPH::weighted_fit(row.active, 14, row.rest.data(), row.weights.data(), row.gradients.data());
+    const Mat3 f = CSPH::fitted_gradient(row.active, 14, row.offsets.data(), row.gradients.data());
+    EXPECT_LT((f - map).norm(), 1.0e-12) << keep;
+  }
+  Row row = random_row(3, 14, map, 0.0, 13);
+  std::vector<double> renewed(14, 0.0), scratch(14);
+  renewed[3] = 1.0;
+  const std::vector<double> lagged = row.weights;
+  EXPECT_FALSE(CSPH::forget_weights(row.active, 14, row.rest.data(), renewed.data(), 0.0, 1e-2,
+                                    row.weights.data(), scratch.data(), row.gradients.data()));
+  EXPECT_EQ(row.weights, lagged);
 }
