@@ -70,6 +70,14 @@ inline GradientFit absorb_affine_part(const ActiveDims &active, int n, const Vec
   return weighted_fit(active, n, rest, weights, gradients);
 }
 
+// sum_k w_k |d_k - R_k|^2: the quadratic hourglass energy of a row whose fit is I, over c / 2
+inline double residual_squares(int n, const Vec3 *offsets, const double *weights, const Vec3 *rest)
+{
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) sum += weights[k] * (offsets[k] - rest[k]).squaredNorm();
+  return sum;
+}
+
 // A flowing material forgets the arrangement of its particles: after the absorption (f = I) the
 // residuals d_k - R_k are scaled by `keep` in [0, 1], R_k <- d_k - keep (d_k - R_k), and the
 // affine part of the new fit absorbed again. Returns sum_k w_k |d_k - R_k|^2 before (first) and
@@ -79,17 +87,12 @@ inline std::pair<double, double> forget_residuals(const ActiveDims &active, int 
                                                   double keep, Vec3 *rest, Vec3 *gradients,
                                                   GradientFit &fit, Mat3 &absorbed)
 {
-  const auto squares = [&]() {
-    double sum = 0.0;
-    for (int k = 0; k < n; ++k) sum += weights[k] * (offsets[k] - rest[k]).squaredNorm();
-    return sum;
-  };
-  const double before = squares();
+  const double before = residual_squares(n, offsets, weights, rest);
   for (int k = 0; k < n; ++k) rest[k] = offsets[k] - keep * (offsets[k] - rest[k]);
   Mat3 again;
   fit = absorb_affine_part(active, n, offsets, weights, rest, gradients, again);
   absorbed = again * absorbed;
-  return {before, squares()};
+  return {before, residual_squares(n, offsets, weights, rest)};
 }
 
 // With its residuals a flowing material forgets the weights of its partners, w_k <- keep w_k +

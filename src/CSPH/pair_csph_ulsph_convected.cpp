@@ -372,9 +372,8 @@ double CSPHULConvected::renewed_coefficient(int j, const CSPH::GradientFit &fit)
 {
   const double geometric = CSPH::hourglass_coefficient(pair.hourglass_stiffness(j), atom->vfrac[j],
                                                        fit.moment, active.count());
-  double squares = 0.0;
-  for (size_t k = 0; k < rest.size(); k++)
-    squares += weights[k] * (offsets[k] - rest[k]).squaredNorm();
+  const double squares =
+      CSPH::residual_squares(int(rest.size()), offsets.data(), weights.data(), rest.data());
   if (!(squares > 0.0) || !(old.hourglass_energy > 0.0)) return geometric;
   const double kept = 2.0 * old.hourglass_energy / squares;
   return std::min(2.0 * geometric, std::max(0.5 * geometric, kept));
@@ -412,32 +411,22 @@ double CSPHULConvected::forget(int j, double &coefficient, CSPH::GradientFit &fi
   if (!(flowed > 0.0)) return 0.0;
   const int n = int(partners_scratch.size());
   const double keep = std::exp(-flowed / memory);
-  const double before = row_hourglass_energy(coefficient);
+  const double before =
+      0.5 * coefficient * CSPH::residual_squares(n, offsets.data(), weights.data(), rest.data());
   rest_kernel_weights(j, renewed_weights);
   weight_scratch.resize(n);
   CSPH::forget_weights(active, n, rest.data(), renewed_weights.data(), keep, RCOND_ACCEPT,
                        weights.data(), weight_scratch.data(), gradients.data());
-  CSPH::forget_residuals(active, n, offsets.data(), weights.data(), keep, rest.data(),
-                         gradients.data(), fit, absorbed);
+  const double after_squares =
+      CSPH::forget_residuals(active, n, offsets.data(), weights.data(), keep, rest.data(),
+                             gradients.data(), fit, absorbed)
+          .second;
   if (rows.hourglass)
     coefficient = keep * coefficient +
         (1.0 - keep) *
             CSPH::hourglass_coefficient(pair.hourglass_stiffness(j), atom->vfrac[j], fit.moment,
                                         active.count());
-  return before - row_hourglass_energy(coefficient);
-}
-
-/* ----------------------------------------------------------------------
-   the hourglass energy of the row being written (rest, offsets, weights)
-   with coefficient c (quadratic: the memory never runs with hourglass/yield)
-------------------------------------------------------------------------- */
-
-double CSPHULConvected::row_hourglass_energy(double coefficient) const
-{
-  double squares = 0.0;
-  for (size_t k = 0; k < rest.size(); k++)
-    squares += weights[k] * (offsets[k] - rest[k]).squaredNorm();
-  return 0.5 * coefficient * squares;
+  return before - 0.5 * coefficient * after_squares;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -89,7 +89,6 @@ class CSPHULConvected : public CSPHULForm {
   bool convect_row(int j, const CSPHFound &, CSPH::Mat3 &stretch);
   double write_row(int j, const CSPH::Mat3 &stretch, bool required, bool renew);
   double forget(int j, double &coefficient, CSPH::GradientFit &, CSPH::Mat3 &absorbed);
-  double row_hourglass_energy(double coefficient) const;
   void rest_kernel_weights(int j, std::vector<double> &out) const;
   double renewed_coefficient(int j, const CSPH::GradientFit &) const;
 };
