@@ -53,6 +53,9 @@ csph_add_test(CSPH:example:no_locking_tube_and_cook ${CSPH_PYTHON}
 csph_add_test(CSPH:example:simple_shear_flow_stress ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_simple_shear.py $<TARGET_FILE:lmp>
               ${CMAKE_SOURCE_DIR}/examples/simple_shear)
+csph_add_test(CSPH:example:integration_correction ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_integration_correction.py
+              ${CMAKE_SOURCE_DIR}/examples/flow_round)
 csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder
