@@ -56,6 +56,9 @@ csph_add_test(CSPH:example:simple_shear_flow_stress ${CSPH_PYTHON}
 csph_add_test(CSPH:example:integration_correction ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_integration_correction.py
               ${CMAKE_SOURCE_DIR}/examples/flow_round)
+csph_add_test(CSPH:example:packing_measures ${CSPH_PYTHON}
+              ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_packing_measures.py
+              ${CMAKE_SOURCE_DIR}/examples/flow_round)
 csph_add_test(CSPH:mpi:cylinder_ranks_restart_rotation ${CSPH_PYTHON}
               ${CMAKE_CURRENT_SOURCE_DIR}/runs/check_cylinder.py ${MPIEXEC_PROGRAM}
               $<TARGET_FILE:lmp> ${CMAKE_SOURCE_DIR}/examples/cylinder
