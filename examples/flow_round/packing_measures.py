@@ -12,10 +12,11 @@ Usage: packing_measures.py DUMP [--resolution n]"""
 import argparse
 
 import numpy as np
-from scipy.spatial import Voronoi, cKDTree
+from scipy.spatial import cKDTree
 
 from analyse_flow import DIAMETER
 from integration_check import BINS
+from packing import cell_areas
 
 
 def cubic_kernel(distance, support):
@@ -35,20 +36,6 @@ def lattice_sum(spacing, support):
     return spacing * spacing * cubic_kernel(distance, support).sum()
 
 
-def voronoi_areas(x):
-    """each particle's Voronoi area, NaN where its cell is open"""
-    cells = Voronoi(x)
-    areas = np.full(len(x), np.nan)
-    for i, region in enumerate(cells.point_region):
-        corners = cells.regions[region]
-        if len(corners) == 0 or -1 in corners:
-            continue
-        v = cells.vertices[corners]
-        areas[i] = 0.5 * abs(np.dot(v[:, 0], np.roll(v[:, 1], 1)) -
-                             np.dot(v[:, 1], np.roll(v[:, 0], 1)))
-    return areas
-
-
 def packing_excess(x, volume, spacing):
     """ln(V / Voronoi area) and ln(V kernel sum / lattice's) of every particle"""
     support = 2.0 * spacing
@@ -57,7 +44,7 @@ def packing_excess(x, volume, spacing):
     kernel_sum = np.full(len(x), cubic_kernel(0.0, support))
     np.add.at(kernel_sum, pairs[:, 0], weight)
     np.add.at(kernel_sum, pairs[:, 1], weight)
-    return (np.log(volume / voronoi_areas(x)),
+    return (np.log(volume / cell_areas(x[:, 0], x[:, 1])),
             np.log(volume * kernel_sum / lattice_sum(spacing, support)))
 
 
